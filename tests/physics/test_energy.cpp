@@ -94,11 +94,11 @@ TEST_CASE("energy: an undamped bonded cluster keeps its energy to O(dt^2), witho
   // backward-error argument), so the true energy oscillates without drift:
   //   E(n) - E(0) = sum_k (w_k dt)^2 / 4 * PE_k(n),
   // as the cluster starts unstretched (PE_k(0) = 0). Hence 0 <= E(n) - E(0) <= (w_max dt)^2 / 4
-  // * E_bond(n). The engine's critical step is a Gershgorin estimate, w_max <~ 2 / dt_crit, so
-  // E(n) - E(0) <= (dt / dt_crit)^2 E_bond(n) = 1e-2 E_bond(n) at dt = 0.1 dt_crit, checked at
-  // every step. The estimate is ~2x loose here (w_max dt_crit ~ 1), and with E_bond <= 0.77 E(0)
-  // the deviation measures 1.6e-3 of E(0) over 1e4 steps: 2e-3 is asserted. Halving dt
-  // quarters it.
+  // * E_bond(n). The engine's critical step is 2 / w_max (power iteration, w_max dt_crit = 2 to
+  // 1e-4), so E(n) - E(0) <= (dt / dt_crit)^2 E_bond(n) = 1e-2 E_bond(n) at dt = 0.1 dt_crit,
+  // checked at every step. With E_bond <= 0.77 E(0) that is 7.7e-3 of E(0); not all of E_bond
+  // sits in the top modes, and the deviation measures 3.2e-3 of E(0) over 1e4 steps: 4e-3 is
+  // asserted. Halving dt quarters it.
   auto coarse = make_cluster<ICEDEM_TEST_BACKEND>(0.1);
   REQUIRE(coarse.bond_count() == 54);
   const std::uint64_t steps = 10000;
@@ -118,7 +118,7 @@ TEST_CASE("energy: an undamped bonded cluster keeps its energy to O(dt^2), witho
   CHECK(c.max_over_bound <= 1.0);
   CHECK(f.max_over_bound <= 1.0);
   // The stated bound over 1e4 steps at dt = 0.1 dt_crit, and no drift over 4e4 steps.
-  CHECK(c.window_max[0] < 2e-3);
+  CHECK(c.window_max[0] < 4e-3);
   for (int k = 1; k < 4; ++k) CHECK(c.window_max[k] <= 1.1 * c.window_max[0]);
   // Second order: half the step, a quarter of the deviation (same 9.7 ms of motion).
   CHECK(c.window_max[0] / f.window_max[0] == doctest::Approx(4.0).epsilon(0.25).scale(0));

@@ -2,10 +2,13 @@
 // Time-step choice and refusal, bad set-up refused before work, rolling resistance deceleration.
 #include "support/doctest_config.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "icedem/icedem.hpp"
+#include "icedem/scenarios/ice_sheet.hpp"
 
 namespace {
 
@@ -32,23 +35,75 @@ Simulation<Bonded> bonded_pair(const Settings<T>& s, double r) {
 
 }  // namespace
 
-TEST_CASE("time step: automatic step is dt_safety x the bonded network's Gershgorin bound") {
+TEST_CASE("time step: automatic step is dt_safety x 2 / omega_max of the bonded network") {
   Settings<T> s;
   s.gravity = {0, 0, 0};
   const double r = 0.01;
   auto sim = bonded_pair(s, r);
   sim.initialize();
-  // One bond per element: k = kn A in translation, sqrt(2 m / k) (DESIGN.md sec. 4, README);
-  // in rotation k_rot = max(kn I, ks J) + ks A r^2 against I_p = 2/5 m r^2.
-  const double m = 910.0 * 4.0 / 3.0 * math::pi<double> * r * r * r;
+  // Normal modes of two equal spheres (mass m, I = 2/5 m r^2) joined by one parallel bond at
+  // the contact point (arms r): stretch 2 kn A / m; shear with counter-rotation (u_j - u_i and
+  // theta_i + theta_j, the other combination is a rigid rotation) ks A (2/m + 2 r^2 / I) =
+  // 7 ks A / m; bending 2 kn I_b / I; twist 2 ks J / I. Velocity Verlet is stable for
+  // dt < 2 / omega_max. Here 7 ks A / m = 2.8 kn A / m is the largest.
+  const double m = 910.0 * 4.0 / 3.0 * math::pi<double> * r * r * r, inertia = 0.4 * m * r * r;
   const double a = math::pi<double> * r * r, kn = 1e9 / (2 * r), ks = kn / 2.5;
-  const double t_trans = std::sqrt(2 * m / (kn * a));
   const double i_b = math::pi<double> * std::pow(r, 4) / 4, j_b = 2 * i_b;
-  const double t_rot = std::sqrt(2 * 0.4 * m * r * r / (std::max(kn * i_b, ks * j_b) + ks * a * r * r));
+  const double lambda = std::max({2 * kn * a / m, ks * a * (2 / m + 2 * r * r / inertia), 2 * kn * i_b / inertia,
+                                  2 * ks * j_b / inertia});
+  CHECK(lambda == doctest::Approx(7 * ks * a / m).epsilon(1e-12));
   // The Hertz contact's Rayleigh time for ice (E = 1 GPa) is larger, so the bond sets dt.
-  CHECK(sim.critical_time_step() == doctest::Approx(std::min(t_trans, t_rot)).epsilon(1e-12).scale(0));
+  // Power iteration stops at a relative change of 1e-4 of the Rayleigh quotient.
+  CHECK(sim.critical_time_step() == doctest::Approx(2 / std::sqrt(lambda)).epsilon(1e-4).scale(0));
   CHECK(sim.dt() == doctest::Approx(0.25 * sim.critical_time_step()).epsilon(1e-12).scale(0));
-  CHECK(sim.time_step_limit().find("bonds of element") != std::string::npos);
+  CHECK(sim.time_step_limit().find("bonded network") != std::string::npos);
+}
+
+TEST_CASE("time step: a bonded HCP sheet is stable just below the critical step and diverges just above") {
+  // The critical step is a prediction: velocity Verlet on the (linear, undamped) bonded lattice
+  // stays bounded for dt < 2 / omega_max and grows exponentially above. A 4-layer HCP sheet
+  // (216 spheres, 0.3 x 0.3 x 0.15 m, r = 0.02 m, E_b = 144 MPa) with small random velocities
+  // and spins, no gravity, no water, unbreakable bonds: 3000 steps at 0.95 and 1.0 of it.
+  auto total_energy_growth = [](double safety) {
+    Settings<T> s;
+    s.gravity = {0, 0, 0};
+    s.dt_safety = safety;
+    Simulation<Bonded> sim(s);
+    contact::Material ice = contact::sea_ice();
+    ice.restitution = 1.0;
+    const unsigned m = sim.add_material(ice);
+    std::uint32_t state = 12345u;
+    auto u = [&state] {  // fixed LCG stream in [-0.5, 0.5)
+      state = state * 1664525u + 1013904223u;
+      return double(state) / 4294967296.0 - 0.5;
+    };
+    for (const auto& q : scenarios::hcp_packing({0.3, 0.3, 0.15, 0.02}))
+      sim.add_element({q.x, q.y, q.z}, 0.02, m, {1e-4 * u(), 1e-4 * u(), 1e-4 * u()}, {0.01 * u(), 0.01 * u(), 0.01 * u()});
+    sim.set_bond_params({1.44e8, 2.5, 1.0, 1e15, 1e15});
+    sim.bond_neighbours(1e-6);
+    sim.initialize();
+    REQUIRE(sim.size() == 216);
+    auto energy = [&sim] {
+      const auto e = sim.energies();
+      return e.kinetic_translation + e.kinetic_rotation + e.bond + e.contact;
+    };
+    const double e0 = energy();
+    double e_max = e0;
+    for (int k = 0; k < 3000; ++k) {
+      sim.step();
+      if (k % 50 == 49) e_max = std::max(e_max, energy());
+    }
+    return e_max / e0;
+  };
+  const double below = total_energy_growth(0.95), at = total_energy_growth(1.0);
+  MESSAGE("HCP sheet: max E / E0 = " << below << " at 0.95 dt_crit, " << at << " at dt_crit");
+  // Bounded below: the shadow-energy oscillation of the top modes, (omega dt)^2 / 4 = 0.9 of
+  // their potential energy at 0.95, stays within a factor 2.5 of E0 (measured 2.09).
+  CHECK(below < 2.5);
+  // Divergent at the estimate itself: the Rayleigh quotient never exceeds lambda_max, so the
+  // estimate is never below the true critical step; with the first, the estimate lies within
+  // 5 % above it (a Gershgorin-type bound was 48 % below).
+  CHECK(at > 1e3);
 }
 
 TEST_CASE("time step: a given step above the critical one is refused with the reason and range") {
@@ -67,7 +122,7 @@ TEST_CASE("time step: a given step above the critical one is refused with the re
     CHECK(what.find("time step dt") != std::string::npos);
     CHECK(what.find("critical time step") != std::string::npos);
     CHECK(what.find("allowed range (0, ") != std::string::npos);
-    CHECK(what.find("bonds of element") != std::string::npos);
+    CHECK(what.find("bonded network") != std::string::npos);
   }
   // Exactly the critical step is accepted.
   s.dt = crit;

@@ -24,6 +24,7 @@
 #include "icedem/core/kernels.hpp"
 #include "icedem/core/policies.hpp"
 #include "icedem/core/reduce.hpp"
+#include "icedem/core/stability.hpp"
 #include "icedem/geometry/mesh.hpp"
 #include "icedem/neighbor/pair_list.hpp"
 
@@ -551,9 +552,9 @@ class Simulation {
     n_materials_ = nm;
   }
 
-  /// Critical step: the contact law's (Rayleigh for Hertz) over all elements, and for bonds the
-  /// Gershgorin bound of the bonded network, dt < sqrt(2 m / sum k) in translation and
-  /// sqrt(2 I / sum k_rot) in rotation (sum over the element's bonds).
+  /// Critical step: the contact law's (Rayleigh for Hertz) over all elements, and for bonds
+  /// 2 / omega_max of the bonded network, omega_max^2 the largest eigenvalue of M^-1 K by power
+  /// iteration through the bond law (core/stability.hpp).
   void choose_time_step(const std::vector<T>& mass, const std::vector<T>& inv_inertia) {
     double crit = std::numeric_limits<double>::infinity();
     std::string limit;
@@ -577,26 +578,13 @@ class Simulation {
           }
         }
     if constexpr (BondLaw::enabled) {
-      std::vector<double> k_t(n_, 0), k_r(n_, 0);
-      for (const auto& b : h_bonds_) {
-        const BondState s = BondLaw::create(bond_params_, h_x_[b.first], h_x_[b.second], h_r_[b.first], h_r_[b.second]);
-        const double kn = BondLaw::kn(bond_params_, s), ks = BondLaw::ks(bond_params_, s);
-        const double a = BondLaw::area(s.radius), ib = BondLaw::inertia(s.radius), jb = BondLaw::polar(s.radius);
-        const double kt = std::max(kn, ks) * a;
-        const double krot = std::max(kn * ib, ks * jb);
-        for (Index e : {b.first, b.second}) {
-          k_t[e] += kt;
-          k_r[e] += krot + ks * a * double(h_r_[e]) * double(h_r_[e]);
-        }
-      }
-      for (Index k = 0; k < n_; ++k) {
-        if (k_t[k] == 0) continue;
-        const double ct = std::sqrt(2 * mass[k] / k_t[k]);
-        const double cr = std::sqrt(2 / inv_inertia[k] / k_r[k]);
-        if (std::min(ct, cr) < crit) {
-          crit = std::min(ct, cr);
-          limit = std::string("bonds of element ") + std::to_string(k) + (ct < cr ? " (translation)" : " (rotation)");
-        }
+      const double lambda = detail::bonded_max_eigenvalue<BondLaw>(bond_params_, h_x_, h_r_, h_bonds_, mass,
+                                                                   inv_inertia, h_flags_);
+      if (lambda > 0 && 2 / std::sqrt(lambda) < crit) {
+        crit = 2 / std::sqrt(lambda);
+        std::ostringstream msg;
+        msg << "bonded network (highest natural frequency " << std::sqrt(lambda) / (2 * math::pi<double>) << " Hz)";
+        limit = msg.str();
       }
     }
     dt_critical_ = T(crit);

@@ -59,7 +59,7 @@ struct LevelIceCone {
     // run
     double t_end = 2.0;               ///< simulated time, s
     double dt = 0.0;                  ///< s; 0 = dt_safety x critical
-    double dt_safety = 0.4;           ///< - (the bond limit is a Gershgorin bound, already conservative)
+    double dt_safety = 0.4;           ///< fraction of the critical step (power-iteration estimate of the bonded sheet), -
     double sample_every = 1e-3;       ///< load sampling interval, s
     double frame_every = 0.1;         ///< VTK frame interval, s; 0 = no frames
     std::string output_dir = "out/cone";

@@ -46,15 +46,15 @@ struct SizeEffectStudy {
     double platen_speed = 0.0875;       ///< approach speed of the platens, m/s (0.5 1/s on the 175 mm prism)
     double loader_speed = 0.025;        ///< bending loader speed, m/s
     double local_damping = 0.7;         ///< -
-    double dt_safety = 0.5;             ///< -
+    double dt_safety = 0.35;            ///< fraction of the critical step (as compression and bending)
     std::string output_dir = "out/size_effect";
     bool write_runs = false;            ///< keep every run's curves in output_dir/runs/
     std::string from_tables;            ///< no runs: fit and plot the rows of these table.csv files (comma separated)
 
     template <class V>
     void describe(V& v) {
-      v("compression_specimens", compression_specimens, "mm", "compression prisms a x a x H, comma separated");
-      v("bending_specimens", bending_specimens, "mm", "bending beams b x h x L0, comma separated");
+      v("compression_specimens", compression_specimens, "mm", "compression prisms a x a x H, comma separated, or none");
+      v("bending_specimens", bending_specimens, "mm", "bending beams b x h x L0, comma separated, or none");
       v("compression_d_over_l", compression_d_over_l, "-", "D/a values, comma separated");
       v("bending_d_over_l", bending_d_over_l, "-", "D/h values, comma separated");
       v("max_particles", max_particles, "-", io::range(0, 1e12), "skip runs with more spheres (0 = no limit)");
@@ -108,6 +108,7 @@ struct SizeEffectStudy {
   /// Dimensions "AxBxC" (mm) as metres; throws io::ParameterError naming the key.
   static std::vector<std::array<double, 3>> parse_specimens(const std::string& list, const std::string& key) {
     std::vector<std::array<double, 3>> out;
+    if (list == "none") return out;  // this test is not run (e.g. one test per GPU job)
     std::stringstream ss(list);
     for (std::string item; std::getline(ss, item, ',');) {
       std::array<double, 3> d{};
@@ -177,6 +178,8 @@ struct SizeEffectStudy {
     const Params p = effective(params);
     const auto comp = parse_specimens(p.compression_specimens, "compression_specimens");
     const auto bend = parse_specimens(p.bending_specimens, "bending_specimens");
+    if (comp.empty() && bend.empty())
+      throw io::ParameterError("compression_specimens and bending_specimens are both none: nothing to run");
     const auto comp_dl = parse_values(p.compression_d_over_l, "compression_d_over_l");
     const auto bend_dl = parse_values(p.bending_d_over_l, "bending_d_over_l");
     const fs::path dir = p.output_dir;

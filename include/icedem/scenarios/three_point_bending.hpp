@@ -115,7 +115,10 @@ struct ThreePointBending {
     double loader_speed = 0.025;      ///< m/s (quasi-static: see docs/ice-laboratory.md)
     double local_damping = 0.7;       ///< Cundall local damping, -
     double dt = 0.0;                  ///< s; 0 = dt_safety x critical
-    double dt_safety = 0.5;           ///< fraction of the critical step, -
+    // 0.35 of the power-iteration critical step is the step the laboratory was validated with
+    // (0.5 of the earlier, 1.48x smaller Gershgorin bound); at 0.5 the rate-halving check of the
+    // smallest prism moves sigma_c by 5.6 %, above the 5 % quasi-static criterion.
+    double dt_safety = 0.35;          ///< fraction of the critical step, -
     double max_travel = 0.02;         ///< stop at this loader travel, in units of L0
     double stop_fraction = 0.5;       ///< stop once F has fallen below this fraction of its peak, -
     double sample_travel = 5e-6;      ///< sampling interval of the loader travel, in units of L0

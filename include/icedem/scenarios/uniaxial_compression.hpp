@@ -47,7 +47,10 @@ struct UniaxialCompression {
     double strain_rate = 0.5;         ///< nominal strain rate, 1/s (quasi-static: see docs/ice-laboratory.md)
     double local_damping = 0.7;       ///< Cundall local damping (Potyondy & Cundall 2004 use 0.7), -
     double dt = 0.0;                  ///< s; 0 = dt_safety x critical
-    double dt_safety = 0.5;           ///< fraction of the (Gershgorin, conservative) critical step, -
+    // 0.35 of the power-iteration critical step is the step the laboratory was validated with
+    // (0.5 of the earlier, 1.48x smaller Gershgorin bound); at 0.5 the rate-halving check of the
+    // smallest prism moves sigma_c by 5.6 %, above the 5 % quasi-static criterion.
+    double dt_safety = 0.35;          ///< fraction of the critical step, -
     double max_strain = 0.05;         ///< stop at this strain, -
     double stop_fraction = 0.6;       ///< stop once the stress has fallen below this fraction of the peak, -
     double sample_strain = 1e-5;      ///< sampling interval in strain, -
