@@ -59,7 +59,10 @@ struct PairOut {
 };
 
 /// Element-element contacts: one law evaluation per pair (i < j). A pair held by an intact
-/// bond feels no contact; once the bond breaks the contact law takes over.
+/// bond feels no contact; once the bond breaks the contact law takes over. A bond never heals,
+/// so the outputs and history of a bonded pair, zeroed when the pair list is built, stay zero
+/// until it breaks: they are not written again (most pairs of level ice are bonded; this saves
+/// about 130 bytes of writes per pair and step).
 template <class Shape, class Law, class BondState, class T>
 struct ContactPass {
   ElementView<T> e;
@@ -81,9 +84,9 @@ struct ContactPass {
       const PairIndex b = bond_of[p];
       bonded = b != no_index && bond_state[b].mode == bonds::BreakMode::intact;
     }
-    const auto pc = bonded ? typename Shape::PairContact{}
-                           : Shape::pair_contact(e.x[i], e.radius[i], e.mass[i], e.x[j], e.radius[j], e.mass[j]);
-    if (bonded || pc.geometry.overlap <= T(0)) {
+    if (bonded) return;
+    const auto pc = Shape::pair_contact(e.x[i], e.radius[i], e.mass[i], e.x[j], e.radius[j], e.mass[j]);
+    if (pc.geometry.overlap <= T(0)) {
       history[p] = {};
       out.force[p] = {};
       out.torque_i[p] = {};

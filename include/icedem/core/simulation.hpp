@@ -719,10 +719,15 @@ class Simulation {
                                   thrust::raw_pointer_cast(bond_offset_.data()), thrust::raw_pointer_cast(bj_.data()),
                                   thrust::raw_pointer_cast(pair_bond_.data())});
     }
+    // Zero: ContactPass leaves the outputs of bonded pairs as they are (they stay zero).
     pair_force_.resize(np);
     pair_torque_i_.resize(np);
     pair_torque_j_.resize(np);
     pair_energy_.resize(np);
+    thrust::fill(Backend::policy(), pair_force_.begin(), pair_force_.end(), V3{});
+    thrust::fill(Backend::policy(), pair_torque_i_.begin(), pair_torque_i_.end(), V3{});
+    thrust::fill(Backend::policy(), pair_torque_j_.begin(), pair_torque_j_.end(), V3{});
+    thrust::fill(Backend::policy(), pair_energy_.begin(), pair_energy_.end(), T(0));
 
     rebuild_walls();
     thrust::copy(Backend::policy(), x_.begin(), x_.end(), x_ref_.begin());
