@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Generated meshes (plane, box, pile, ice cone) and mesh tools against exact polygon formulas.
+// Generated meshes (plane, box, pile, ice cone) and mesh tools against exact polygon formulas;
+// the HCP sphere packing against its lattice counts.
 #include "support/doctest_config.hpp"
 
 #include <cmath>
@@ -8,6 +9,7 @@
 
 #include "icedem/geometry/generators.hpp"
 #include "icedem/geometry/mesh_tools.hpp"
+#include "icedem/scenarios/ice_sheet.hpp"
 
 namespace {
 
@@ -256,4 +258,17 @@ TEST_CASE("generator parameters out of range are refused with the parameter's na
                        std::invalid_argument);
   CHECK_THROWS_WITH_AS((void)icedem::geometry::rectangle_plane({}, {0.0, 0.0, 1.0}, 0.0, 1.0),
                        doctest::Contains("size_u"), std::invalid_argument);
+}
+
+TEST_CASE("hcp_packing: a side of exactly n diameters holds n spheres at any scale") {
+  // Reference: the HCP lattice itself (in-plane spacing 2r, rows sqrt(3) r apart, layers
+  // 2 r sqrt(2/3) apart). A box of 10 diameters x (1 + 4 sqrt(3)/2) diameters x one diameter
+  // holds one layer of 5 rows; rows alternate 10 and 9 spheres (odd rows are shifted by r).
+  // The scales span 1e-4 m (lab specimens) to 1e3 m, where an absolute fit allowance fails.
+  for (const double r : {1e-4, 0.02, 0.35, 1e3}) {
+    const double width = 2 * r + 4 * std::sqrt(3.0) * r;
+    const auto x = icedem::scenarios::hcp_packing({20 * r, width, 2 * r, r});
+    CHECK_MESSAGE(x.size() == 3 * 10 + 2 * 9, "r = " << r);
+    CHECK(icedem::scenarios::hcp_layers(2 * r + 2 * r * std::sqrt(2.0 / 3.0), r) == 2);
+  }
 }

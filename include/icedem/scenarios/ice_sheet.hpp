@@ -33,16 +33,19 @@ inline std::vector<math::Vec3<double>> hcp_packing(const BoxPacking& b) {
                                 std::to_string(2 * r) + " m");
   const double dx = 2 * r, dy = std::sqrt(3.0) * r, dz = 2 * r * std::sqrt(2.0 / 3.0);
   const int nz = static_cast<int>(std::floor((b.thickness - 2 * r) / dz + 1e-9)) + 1;
+  // A side of exactly n diameters holds n spheres whatever the rounding of the last centre:
+  // an allowance relative to r (an absolute one drops a row once r is large or tiny).
+  const double fit = 1e-9 * r;
   std::vector<math::Vec3<double>> out;
   for (int k = 0; k < nz; ++k) {
     // B layers sit over the centroids of A-layer triangles.
     const double ox = (k % 2) ? r : 0.0, oy = (k % 2) ? r / std::sqrt(3.0) : 0.0;
     for (int j = 0;; ++j) {
       const double y = r + oy + j * dy;
-      if (y > b.width - r + 1e-12) break;
+      if (y > b.width - r + fit) break;
       for (int i = 0;; ++i) {
         const double x = r + ox + ((j % 2) ? r : 0.0) + i * dx;
-        if (x > b.length - r + 1e-12) break;
+        if (x > b.length - r + fit) break;
         out.push_back({x - b.length / 2, y - b.width / 2, r + k * dz});
       }
     }

@@ -182,8 +182,8 @@ inline double relax_sweep(std::vector<math::Vec3<double>>& x, const std::vector<
                                            double diameter) {
   detail::check_box(size, diameter);
   const double r = diameter / 2;
-  // A relative allowance of 1e-9: a side of exactly n diameters holds n spheres whatever the
-  // rounding of D = (D/L) L (hcp_packing's own allowance is 1e-12 m, absolute).
+  // A relative allowance of 1e-9 on the box as well: D = (D/L) L is rounded, and a side of
+  // exactly n diameters must hold n spheres (hcp_packing allows 1e-9 r on each centre).
   const double fit = 1 + 1e-9;
   auto x = hcp_packing({size.x * fit, size.y * fit, size.z * fit, r});
   Specimen s;
