@@ -2,6 +2,8 @@
 // The named functors of one step; the same source runs on the host backends and on CUDA.
 #pragma once
 
+#include <atomic>
+
 #include "icedem/bonds/concepts.hpp"
 #include "icedem/contact/concepts.hpp"
 #include "icedem/core/types.hpp"
@@ -33,11 +35,28 @@ struct ElementView {
   const unsigned char* flags;
 };
 
+/// Raises a flag shared by all elements: every writer stores the same 1, so the outcome does
+/// not depend on order or thread count (an atomic store: no data race on any backend).
+ICEDEM_HD inline void raise_flag(unsigned* flag) {
+#if defined(__CUDA_ARCH__)
+  atomicOr(flag, 1u);
+#else
+  std::atomic_ref<unsigned>(*flag).store(1u, std::memory_order_relaxed);
+#endif
+}
+
 /// Integrator first half: kick and drift; elements with prescribed motion keep their velocity.
+/// It also checks the neighbour lists: an element that has moved more than `reach` from its
+/// position at the last rebuild raises `moved` (reach2 < 0: rebuild whatever the motion). This
+/// replaces a separate maximum-displacement reduction per step (measured 0.54 ms of a 0.8 ms
+/// step of the 183,310-sphere cone on an H200: it ran in too few threads).
 template <class Integrator, class T>
 struct DriftPass {
   ElementView<T> e;
   T dt;
+  const math::Vec3<T>* x_ref;
+  T reach2;
+  unsigned* moved;
   ICEDEM_HD void operator()(Index i) const {
     const unsigned char fl = e.flags[i];
     integrators::Motion<T> m{e.x[i], e.v[i], e.w[i]};
@@ -46,6 +65,7 @@ struct DriftPass {
     e.x[i] = m.x;
     e.v[i] = m.v;
     e.w[i] = m.w;
+    if (math::norm2(m.x - x_ref[i]) > reach2) raise_flag(moved);
   }
 };
 

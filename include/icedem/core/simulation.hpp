@@ -91,12 +91,6 @@ struct PointBox {
   ICEDEM_HD Box<T> operator()(Index k) const { return {x[k], x[k]}; }
 };
 template <class T>
-struct Displacement2 {
-  const math::Vec3<T>* x;
-  const math::Vec3<T>* ref;
-  ICEDEM_HD T operator()(Index k) const { return math::norm2(x[k] - ref[k]); }
-};
-template <class T>
 struct KineticEnergy {
   const math::Vec3<T>* v;
   const math::Vec3<T>* w;
@@ -347,8 +341,10 @@ class Simulation {
   /// Advances one time step.
   void step() {
     require_initialized();
-    launch(n_, detail::DriftPass<Integrator, T>{element_view(), dt_});
-    time_ = T(step_ + 1) * dt_;
+    const T t_new = T(step_ + 1) * dt_;
+    launch(n_, detail::DriftPass<Integrator, T>{element_view(), dt_, thrust::raw_pointer_cast(x_ref_.data()),
+                                                rebuild_reach2(t_new), thrust::raw_pointer_cast(moved_.data())});
+    time_ = t_new;
     place_walls();
     if (needs_rebuild()) rebuild();
     force_pass(dt_);
@@ -675,20 +671,21 @@ class Simulation {
             thrust::raw_pointer_cast(material_.data()), thrust::raw_pointer_cast(flags_.data())};
   }
 
-  /// The largest displacement since the last rebuild against half the skin (pairs) and, with
-  /// the walls' own travel, the whole skin (element-wall). One value read back per step: the
-  /// step's one synchronisation.
-  bool needs_rebuild() {
-    const T d2 = detail::deterministic_reduce<Backend>(
-        detail::Displacement2<T>{thrust::raw_pointer_cast(x_.data()), thrust::raw_pointer_cast(x_ref_.data())}, n_, T(0),
-        detail::Max{}, scalar_scratch_);
-    const T d = std::sqrt(d2);
+  /// Squared displacement from the last rebuild above which an element needs new lists: half
+  /// the skin for element pairs and, as walls travel too, the skin less the walls' travel for
+  /// element-wall candidates; negative (always) once the walls alone used the skin up.
+  T rebuild_reach2(T t) const {
     T wall_travel = 0;
-    const T elapsed = time_ - t_build_;
+    const T elapsed = t - t_build_;
     for (const auto& w : walls_)
       wall_travel = std::max(wall_travel, (math::norm(w.motion.velocity) + math::norm(w.motion.angular_velocity) * w.reach) * elapsed);
-    return T(2) * d > settings_.skin || d + wall_travel > settings_.skin;
+    const T reach = std::min(settings_.skin / T(2), settings_.skin - wall_travel);
+    return reach > T(0) ? reach * reach : T(-1);
   }
+
+  /// Whether DriftPass found an element beyond its reach: one value read back per step, the
+  /// step's one synchronisation.
+  bool needs_rebuild() { return moved_[0] != 0u; }
 
   void rebuild() {
     ++rebuilds_;
@@ -731,6 +728,7 @@ class Simulation {
 
     rebuild_walls();
     thrust::copy(Backend::policy(), x_.begin(), x_.end(), x_ref_.begin());
+    moved_[0] = 0u;
     t_build_ = time_;
   }
 
@@ -840,6 +838,7 @@ class Simulation {
 
   // elements
   vec<V3> x_, v_, w_, f_, t_, f_ext_, x_ref_;
+  vec<unsigned> moved_ = vec<unsigned>(1, 0u);  // raised by DriftPass: lists need a rebuild
   vec<T> radius_, mass_, inv_mass_, inv_inertia_;
   vec<unsigned> material_;
   vec<unsigned char> flags_;
