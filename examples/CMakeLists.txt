@@ -28,6 +28,11 @@ icedem_add_example(uniaxial_compression uniaxial_compression/main.cpp)
 icedem_add_example(three_point_bending three_point_bending/main.cpp)
 icedem_add_example(size_effect_study size_effect_study/main.cpp)
 icedem_add_example(ice_calibration ice_calibration/main.cpp)
+if(ICEDEM_HAVE_CUDA)
+  # The large specimens (D/L <= 0.1) on the GPU.
+  add_executable(size_effect_study_cuda size_effect_study/main_cuda.cu)
+  target_link_libraries(size_effect_study_cuda PRIVATE icedem::cuda)
+endif()
 if(ICEDEM_BUILD_TESTS)
   # Smoke runs of CI size (a few seconds each): the specimen fails and the run is quasi-static.
   add_test(NAME example_uniaxial_compression_smoke
@@ -40,4 +45,22 @@ if(ICEDEM_BUILD_TESTS)
                    output_dir=${CMAKE_CURRENT_BINARY_DIR}/smoke_size_effect)
   add_test(NAME example_uniaxial_compression_refuses_bad_input COMMAND uniaxial_compression diameter=0.05)
   set_tests_properties(example_uniaxial_compression_refuses_bad_input PROPERTIES WILL_FAIL TRUE)
+endif()
+
+# Cone parameter study (issue 4, item 6): ice thicknesses x drift speeds against ISO 19906 and Ralston.
+icedem_add_example(cone_parameter_study cone_parameter_study/main.cpp)
+if(ICEDEM_BUILD_TESTS)
+  # Smoke run of CI size (about 17 s on one core): 3 thicknesses x 3 speeds on a tiny sheet; every
+  # run must break bonds and load the cone (exit code 0).
+  add_test(NAME example_cone_parameter_study_smoke
+           COMMAND cone_parameter_study thicknesses=0.1,0.12,0.15 speeds=0.5,1,1.5 layers=3 travel=0.15
+                   cone.sheet_length=0.5 cone.sheet_width=0.4 cone.diameter=0.2 cone.neck_diameter=0.1
+                   output_dir=${CMAKE_CURRENT_BINARY_DIR}/smoke_cone_study)
+  set_tests_properties(example_cone_parameter_study_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  add_test(NAME example_cone_parameter_study_refuses_bad_input COMMAND cone_parameter_study thicknesses=0.1,-0.2)
+  set_tests_properties(example_cone_parameter_study_refuses_bad_input PROPERTIES WILL_FAIL TRUE)
+endif()
+if(ICEDEM_HAVE_CUDA)
+  add_executable(cone_parameter_study_cuda cone_parameter_study/main_cuda.cu)
+  target_link_libraries(cone_parameter_study_cuda PRIVATE icedem::cuda)
 endif()

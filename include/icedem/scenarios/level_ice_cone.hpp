@@ -2,6 +2,7 @@
 // Level ice drifting against an upward-breaking conical platform leg (source paper sec. 3.1).
 #pragma once
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -38,11 +39,14 @@ struct LevelIceCone {
     double sheet_width = 1.0;         ///< m
     double radius = 0.02;             ///< sphere radius, m (4 HCP layers through the default thickness)
     double ice_density = 910.0;       ///< kg/m^3
-    double bond_modulus = 50e6;       ///< parallel-bond modulus E_b, Pa (model ice, see README)
+    // Bonds of model ice calibrated in the virtual laboratory at D/h = 0.267 (4 layers):
+    //   ice_calibration youngs_modulus=83.3e6 compressive_strength=166.7e3 flexural_strength=50e3 d_over_l=0.26667
+    // (Froude-scaled Bohai ice: E/sigma_f = 1667, sigma_c/sigma_f = 3.33; docs/ice-laboratory.md).
+    double bond_modulus = 143.98e6;   ///< parallel-bond modulus E_b, Pa
     double stiffness_ratio = 2.5;     ///< kn / ks
     double radius_multiplier = 1.0;   ///< bond radius / sphere radius
-    double tensile_strength = 0.1e6;  ///< bond tensile strength, Pa
-    double shear_strength = 0.1e6;    ///< bond shear strength, Pa
+    double tensile_strength = 28.02e3;  ///< bond tensile strength, Pa
+    double shear_strength = 127.93e3;   ///< bond shear strength, Pa
     double ice_friction = 0.1;        ///< ice-ice, -
     double ice_restitution = 0.3;     ///< -
     double drift_speed = 0.5;         ///< m/s
@@ -64,8 +68,9 @@ struct LevelIceCone {
     double frame_every = 0.1;         ///< VTK frame interval, s; 0 = no frames
     std::string output_dir = "out/cone";
     // design-code inputs: macro properties of the DEM ice (from the virtual laboratory)
-    double flexural_strength = 50e3;  ///< sigma_f for ISO 19906 and Ralston, Pa
-    double youngs_modulus = 50e6;     ///< E for the ISO characteristic length, Pa
+    // What the calibration achieved with the bonds above (bending E on the nominal section).
+    double flexural_strength = 49.24e3;  ///< sigma_f for ISO 19906 and Ralston, Pa
+    double youngs_modulus = 80.48e6;     ///< E for the ISO characteristic length, Pa
     double rubble_height = 0.0;       ///< ISO hr; 0 for a narrow cone that clears its ice, m
 
     template <class V>
@@ -109,10 +114,11 @@ struct LevelIceCone {
     if (p.neck_diameter >= p.diameter)
       fail("neck_diameter = " + std::to_string(p.neck_diameter) + " m must be below diameter = " +
            std::to_string(p.diameter) + " m (allowed range (0, diameter))");
-    if (p.thickness < 4 * p.radius)
+    // Three HCP layers need h >= 2 r (1 + 2 sqrt(2/3)) = 5.27 r.
+    if (hcp_layers(p.thickness, p.radius) < 3)
       fail("thickness = " + std::to_string(p.thickness) + " m gives fewer than 3 HCP layers of radius " +
-           std::to_string(p.radius) + " m; allowed range [4 radius, 10] m (flexure needs several particles "
-           "through the thickness, NRL report AD1096644)");
+           std::to_string(p.radius) + " m; allowed range [" + std::to_string(2 * p.radius * (1 + 2 * std::sqrt(2.0 / 3.0))) +
+           ", 10] m (flexure needs several particles through the thickness, NRL report AD1096644)");
     if (p.sheet_width < p.diameter)
       fail("sheet_width = " + std::to_string(p.sheet_width) + " m is narrower than the cone diameter " +
            std::to_string(p.diameter) + " m: the sheet would not load the whole structure; allowed range [diameter, inf)");
@@ -122,6 +128,12 @@ struct LevelIceCone {
            " m is not above gap = " + std::to_string(p.gap) + " m");
     if (p.sheet_length < 8 * p.radius)
       fail("sheet_length = " + std::to_string(p.sheet_length) + " m must be at least 8 radii");
+    // The two driven rear rows (4 radii) are rigid: they must not reach the cone face.
+    const double reach = p.sheet_length - 4 * p.radius + p.gap;
+    if (travel >= reach)
+      fail("drift_speed x t_end = " + std::to_string(travel) + " m would drive the rigid rear rows of the sheet into "
+           "the cone; allowed range (gap, sheet_length - 4 radius + gap) = (" + std::to_string(p.gap) + ", " +
+           std::to_string(reach) + ") m");
   }
 
   /// The cone mesh: pile below, upward-breaking cone through the waterline, neck above.
@@ -180,6 +192,41 @@ struct LevelIceCone {
     sim.add_wall(cone_mesh(p), m_steel);
     sim.initialize();
     return sim;
+  }
+
+  /// The design-code loads of one cone case, N, and the sheet's characteristic length, m.
+  struct DesignLoads {
+    double iso = 0;                    ///< ISO 19906 (Croasdale) horizontal load, N
+    double ralston = 0;                ///< Ralston horizontal load, N
+    double characteristic_length = 0;  ///< Lc = (E h^3 / (12 rho_w g (1 - nu^2)))^(1/4), nu = 0.3, m
+  };
+
+  /// ISO 19906 and Ralston for the ice and cone of p: the DEM ice's macro properties
+  /// (flexural_strength, youngs_modulus, from the virtual laboratory), no rubble unless
+  /// rubble_height is set, ride-up thickness = h, cone top = neck diameter.
+  static DesignLoads design_loads(const Params& p) {
+    analysis::Iso19906ConeParams iso;
+    iso.diameter = p.diameter;
+    iso.ice_thickness = p.thickness;
+    iso.cone_angle = p.cone_angle * math::pi<double> / 180;
+    iso.ice_structure_friction = p.structure_friction;
+    iso.ice_ice_friction = p.ice_friction;
+    iso.flexural_strength = p.flexural_strength;
+    iso.ice_density = p.ice_density;
+    iso.water_density = p.water_density;
+    iso.youngs_modulus = p.youngs_modulus;
+    iso.rubble_height = p.rubble_height;
+    const auto iso_load = analysis::iso19906_cone(iso);
+    analysis::RalstonConeParams ral;
+    ral.diameter = p.diameter;
+    ral.cone_top_diameter = p.neck_diameter;
+    ral.ice_thickness = p.thickness;
+    ral.ride_up_thickness = p.thickness;
+    ral.cone_angle = iso.cone_angle;
+    ral.ice_structure_friction = p.structure_friction;
+    ral.flexural_strength = p.flexural_strength;
+    ral.ice_density = p.ice_density;
+    return {iso_load.total, analysis::ralston_cone(ral).total, iso_load.characteristic_length};
   }
 
   /// Load statistics, spectrum and design-code loads of one run.
@@ -265,28 +312,9 @@ struct LevelIceCone {
       psd_csv.flush();
       log << "PSD: Welch, " << psd.window << " window, " << seg << " samples per segment, 50 % overlap\n";
     }
-    analysis::Iso19906ConeParams iso;
-    iso.diameter = p.diameter;
-    iso.ice_thickness = p.thickness;
-    iso.cone_angle = p.cone_angle * math::pi<double> / 180;
-    iso.ice_structure_friction = p.structure_friction;
-    iso.ice_ice_friction = p.ice_friction;
-    iso.flexural_strength = p.flexural_strength;
-    iso.ice_density = p.ice_density;
-    iso.water_density = p.water_density;
-    iso.youngs_modulus = p.youngs_modulus;
-    iso.rubble_height = p.rubble_height;
-    out.iso = analysis::iso19906_cone(iso).total;
-    analysis::RalstonConeParams ral;
-    ral.diameter = p.diameter;
-    ral.cone_top_diameter = p.neck_diameter;
-    ral.ice_thickness = p.thickness;
-    ral.ride_up_thickness = p.thickness;
-    ral.cone_angle = iso.cone_angle;
-    ral.ice_structure_friction = p.structure_friction;
-    ral.flexural_strength = p.flexural_strength;
-    ral.ice_density = p.ice_density;
-    out.ralston = analysis::ralston_cone(ral).total;
+    const DesignLoads codes = design_loads(p);
+    out.iso = codes.iso;
+    out.ralston = codes.ralston;
 
     io::plot_png(io::PlotSpec{.csv = dir / "loads.csv", .x = "t", .y = {"Fx", "Fz"}, .titles = {"Fx", "Fz"},
                               .title = "ice load on the cone", .x_label = "time [s]", .y_label = "force on the cone [N]",
