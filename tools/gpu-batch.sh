@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# On a GPU machine: builds the CUDA programs for sm_90 once, then runs the named jobs in order,
+# each under its own time limit, logging to $OUT (or out/gpu) and packing every output folder
+# into one results.tar.gz. A job that runs out of time is cut off, the next one still runs.
+#   usage: tools/gpu-batch.sh JOB[:SECONDS] ...
+# Jobs (TARGETS=... builds only those): cone-full (JZ20-2-like case, bench/cases/cone_jz20_fullscale.cfg, t_end from $CONE_T),
+#       cone-model-default, cone-model-calibrated, cone-model-calibrated-fine (half dt),
+#       cone-study (examples/cone_parameter_study on bench/cases/cone_study.cfg; cone-study-rest: the
+#       cases h = 0.15 m at 1.4 m/s and h = 0.2 m, when the first call ran out of time),
+#       profile (ncu per-kernel times of a few full-scale steps),
+#       study-compression, study-bending (size-effect study, the docs' D/L lists), slab.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+out=${OUT:-out/gpu}
+mkdir -p "$out/runs"
+build=build-gpu
+log() { echo "== $*" | tee -a "$out/batch.log"; }
+nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | tee -a "$out/batch.log"
+git rev-parse --short HEAD 2>/dev/null | sed 's/^/commit /' | tee -a "$out/batch.log"
+targets=${TARGETS:-"level_ice_cone_cuda size_effect_study_cuda bonded_slab_cuda"}
+t0=$(date +%s)
+cmake -S . -B $build -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90 -DICEDEM_BUILD_TESTS=OFF \
+  -DICEDEM_BUILD_EXAMPLES=ON > "$out/configure.log" 2>&1
+cmake --build $build -j "$(nproc)" --target $targets > "$out/build.log" 2>&1 || { tail -40 "$out/build.log"; exit 1; }
+if [ -z "${TARGETS:-}" ] && [ -f examples/cone_parameter_study/main_cuda.cu ]; then
+  cmake --build $build -j "$(nproc)" --target cone_parameter_study_cuda >> "$out/build.log" 2>&1 || log "cone_parameter_study_cuda did not build"
+fi
+log "build $(( $(date +%s) - t0 )) s: $targets"
+ex=$build/examples
+cone_t=${CONE_T:-0.3}
+runs=$out/runs
+for spec in "$@"; do
+  job=${spec%%:*}
+  limit=${spec#*:}; [ "$limit" = "$spec" ] && limit=600
+  log "$job (limit $limit s)"
+  s=$(date +%s)
+  case $job in
+    cone-full) timeout "$limit" $ex/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=$cone_t \
+                 output_dir=$runs/cone_full ;;
+    cone-model-default) timeout "$limit" $ex/level_ice_cone_cuda frame_every=0 output_dir=$runs/cone_model_default ;;
+    cone-model-calibrated) timeout "$limit" $ex/level_ice_cone_cuda --config=bench/cases/cone_model_calibrated.cfg \
+                 output_dir=$runs/cone_model_calibrated ;;
+    cone-model-calibrated-fine) timeout "$limit" $ex/level_ice_cone_cuda --config=bench/cases/cone_model_calibrated.cfg \
+                 dt_safety=0.2 output_dir=$runs/cone_model_calibrated_fine ;;
+    cone-model-calibrated-small) timeout "$limit" $ex/level_ice_cone_cuda --config=bench/cases/cone_model_calibrated.cfg \
+                 sheet_length=1.2 sheet_width=1.0 t_end=2 output_dir=$runs/cone_model_calibrated_small ;;
+    cone-study-rest) timeout "$limit" $ex/cone_parameter_study_cuda --config=bench/cases/cone_study.cfg thicknesses=0.15 \
+                 speeds=1.4 output_dir=$runs/cone_study_h0.15_v1.4
+             timeout "$limit" $ex/cone_parameter_study_cuda --config=bench/cases/cone_study.cfg thicknesses=0.2 \
+                 output_dir=$runs/cone_study_h0.2 ;;
+    cone-study) timeout "$limit" $ex/cone_parameter_study_cuda --config=bench/cases/cone_study.cfg output_dir=$runs/cone_study ;;
+    profile) timeout "$limit" ncu --launch-skip 300 --launch-count 24 --section SpeedOfLight --section LaunchStats \
+                 --section Occupancy $ex/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=0.11 \
+                 sample_every=0.01 output_dir=$runs/profile > "$out/ncu.txt" 2>&1
+             grep -E "^  [A-Za-z_].*\(|Duration|DRAM Throughput|Memory Throughput|Registers Per|Achieved Occupancy" "$out/ncu.txt" | head -150 ;;
+    study-compression) timeout "$limit" $ex/size_effect_study_cuda compression_d_over_l=0.25,0.2,0.1666666667,0.125,0.1 \
+                 bending_specimens=none output_dir=$runs/study_compression ;;
+    study-bending) timeout "$limit" $ex/size_effect_study_cuda compression_specimens=none \
+                 bending_d_over_l=0.3333333333,0.25,0.2,0.1666666667,0.125 output_dir=$runs/study_bending ;;
+    slab) timeout "$limit" $build/bench/bonded_slab_cuda 10000000 100 ;;
+    *) echo "unknown job $job" ;;
+  esac
+  log "$job: rc $? in $(( $(date +%s) - s )) s"
+done
+tar -czf "$out/results.tar.gz" -C "$out" runs --exclude='*.vtu' --exclude='*.vtp' 2>/dev/null
+ls -la "$out"
