@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Level ice against a conical platform leg: load history, spectrum, design-code comparison.
 // usage: level_ice_cone [--config=FILE] [key=value ...]   (--help lists every parameter)
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "../bonded_ice_config.hpp"
@@ -14,7 +16,10 @@ int main(int argc, char** argv) try {
   const auto params = io::parse<Scenario::Params>(argc, argv);
   auto sim = Scenario::build<Config>(params);
   const auto summary = Scenario::run(sim, params);
-  std::cout << "outputs in " << params.output_dir << ": loads.csv, breaks.csv, psd.csv, loads.png, psd.png, vtk/*.pvd\n";
+  std::cout << "outputs in " << params.output_dir
+            << ": loads.csv, breaks.csv, psd.csv, loads.png, psd.png, summary.txt, vtk/*.pvd\n";
+  std::ofstream file(std::filesystem::path(params.output_dir) / "summary.txt");
+  Scenario::print_summary(file, summary, params);
   return Scenario::print_summary(std::cout, summary, params);
 } catch (const std::exception& e) {
   std::cerr << "error: " << e.what() << '\n';

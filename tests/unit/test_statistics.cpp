@@ -129,3 +129,18 @@ TEST_CASE("linear_fit rejects bad input, naming the parameter") {
   CHECK_THROWS_WITH_AS(an::linear_fit({2.0, 2.0, 2.0}, {1.0, 2.0, 3.0}), doctest::Contains("x must contain"),
                        std::invalid_argument);
 }
+
+TEST_CASE("quantile: Hyndman-Fan definition 7 on values known by hand") {
+  using icedem::analysis::quantile;
+  // Reference: NumPy's default, np.quantile([7, 1, 3, 10], q) = 1, 2.5, 5, 7.75, 10 for
+  // q = 0, 0.25, 0.5, 0.75, 1 (sorted 1 3 7 10; h = 3 q).
+  const std::vector<double> x{7, 1, 3, 10};
+  CHECK(quantile(x, 0.0) == 1.0);
+  CHECK(quantile(x, 0.25) == doctest::Approx(2.5).epsilon(1e-15));
+  CHECK(quantile(x, 0.5) == doctest::Approx(5.0).epsilon(1e-15));
+  CHECK(quantile(x, 0.75) == doctest::Approx(7.75).epsilon(1e-15));
+  CHECK(quantile(x, 1.0) == 10.0);
+  CHECK(quantile({4.0}, 0.3) == 4.0);
+  CHECK_THROWS_AS(quantile({}, 0.5), std::invalid_argument);
+  CHECK_THROWS_AS(quantile(x, 1.5), std::invalid_argument);
+}

@@ -90,4 +90,22 @@ inline LoadStatistics load_statistics(const std::vector<double>& x, double k = 1
   return s;
 }
 
+/// The q-quantile of x by linear interpolation between order statistics (Hyndman & Fan 1996,
+/// definition 7, the default of R and NumPy): with x sorted, position h = (n - 1) q,
+/// x[floor h] + (h - floor h) (x[floor h + 1] - x[floor h]). Throws std::invalid_argument for an
+/// empty x or q outside [0, 1].
+inline double quantile(std::vector<double> x, double q) {
+  if (x.empty()) throw std::invalid_argument("quantile: x must be non-empty, got 0 samples");
+  if (!(q >= 0.0 && q <= 1.0)) {
+    std::ostringstream msg;
+    msg << "quantile: q must be in [0, 1], got " << q;
+    throw std::invalid_argument(msg.str());
+  }
+  std::sort(x.begin(), x.end());
+  const double h = static_cast<double>(x.size() - 1) * q;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  if (lo + 1 >= x.size()) return x.back();
+  return x[lo] + (h - static_cast<double>(lo)) * (x[lo + 1] - x[lo]);
+}
+
 }  // namespace icedem::analysis

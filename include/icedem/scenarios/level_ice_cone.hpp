@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "icedem/analysis/design_codes.hpp"
@@ -235,6 +237,13 @@ struct LevelIceCone {
     double steady_from = 0;       ///< start of the analysed window, s
     double dominant_frequency = 0;///< Hz
     double breaking_length = 0;   ///< v / f, m
+    /// Where the ice fails, from the break log: distances of the tensile bond breaks of the
+    /// steady window from the waterline circle (the cone axis is z through the origin), m. A
+    /// flexural crack opens in tension; NaN with fewer than 4 such breaks.
+    std::size_t tensile_breaks = 0;
+    double break_distance_p25 = std::numeric_limits<double>::quiet_NaN();
+    double break_distance_median = std::numeric_limits<double>::quiet_NaN();
+    double break_distance_p75 = std::numeric_limits<double>::quiet_NaN();
     double iso = 0, ralston = 0;  ///< horizontal design loads, N
     std::size_t broken = 0, bonds = 0;
     double wall_s = 0;
@@ -261,6 +270,7 @@ struct LevelIceCone {
     const auto frame_steps = p.frame_every > 0 ? std::max<std::uint64_t>(1, std::llround(p.frame_every / double(sim.dt()))) : 0;
     const auto total = static_cast<std::uint64_t>(std::ceil(p.t_end / double(sim.dt())));
     std::vector<double> t_series, fx_series;
+    std::vector<std::pair<double, double>> tensile;  // (time, distance from the waterline circle) of tension breaks
     std::uint64_t last_break_scan = 0;
     const auto t0 = std::chrono::steady_clock::now();
     if (frame_steps) frames.write(sim);
@@ -270,9 +280,12 @@ struct LevelIceCone {
       if (k % sample_steps == 0) {
         const auto load = sim.wall_load(0);
         const auto e = sim.energies();
-        for (const auto& b : sim.breaks_since(last_break_scan + 1))
+        for (const auto& b : sim.breaks_since(last_break_scan + 1)) {
           breaks.row({double(b.time), double(b.point.x), double(b.point.y), double(b.point.z), double(int(b.mode)),
                       double(b.i), double(b.j)});
+          if (b.mode == bonds::BreakMode::tension)
+            tensile.emplace_back(double(b.time), std::hypot(double(b.point.x), double(b.point.y)) - p.diameter / 2);
+        }
         last_break_scan = sim.step_count();
         // Ice load on the structure, N and N m about the cone axis at the waterline.
         loads.row({double(sim.time()), double(load.force.x), double(load.force.y), double(load.force.z),
@@ -312,6 +325,15 @@ struct LevelIceCone {
       psd_csv.flush();
       log << "PSD: Welch, " << psd.window << " window, " << seg << " samples per segment, 50 % overlap\n";
     }
+    std::vector<double> dist;
+    for (const auto& [t, d] : tensile)
+      if (t >= out.steady_from) dist.push_back(d);
+    out.tensile_breaks = dist.size();
+    if (dist.size() >= 4) {
+      out.break_distance_p25 = analysis::quantile(dist, 0.25);
+      out.break_distance_median = analysis::quantile(dist, 0.5);
+      out.break_distance_p75 = analysis::quantile(dist, 0.75);
+    }
     const DesignLoads codes = design_loads(p);
     out.iso = codes.iso;
     out.ralston = codes.ralston;
@@ -335,11 +357,15 @@ struct LevelIceCone {
                   "horizontal ice load (t >= %.3f s): mean %.4g N, std %.4g N, max %.4g N, mean of peaks %.4g N (%zu peaks)\n"
                   "ISO 19906 (Croasdale): %.4g N   Ralston: %.4g N   (sigma_f = %.3g Pa, E = %.3g Pa, hr = %.3g m)\n"
                   "dominant frequency %.3f Hz; breaking length v/f = %.3f m = %.2f h (design range K = 4-7: %.3f-%.3f Hz)\n"
+                  "tensile bond breaks in that window: %zu, distance from the waterline circle: median %.3f m = %.2f h "
+                  "(quartiles %.3f-%.3f m)\n"
                   "broken bonds %zu of %zu; wall time %.1f s for %.3f s simulated (%.1f s per simulated s)\n",
                   s.steady_from, s.fx.mean, s.fx.std_dev, s.fx.max, s.fx.peak_mean, s.fx.peak_count, s.iso, s.ralston,
                   p.flexural_strength, p.youngs_modulus, p.rubble_height, s.dominant_frequency, s.breaking_length, k,
                   analysis::breaking_frequency(p.drift_speed, p.thickness, 7.0),
-                  analysis::breaking_frequency(p.drift_speed, p.thickness, 4.0), s.broken, s.bonds, s.wall_s, p.t_end,
+                  analysis::breaking_frequency(p.drift_speed, p.thickness, 4.0), s.tensile_breaks, s.break_distance_median,
+                  s.break_distance_median / p.thickness, s.break_distance_p25, s.break_distance_p75, s.broken, s.bonds,
+                  s.wall_s, p.t_end,
                   s.wall_s / p.t_end);
     os << buf;
     return (s.broken > 0 && s.fx.mean > 0) ? 0 : 1;
