@@ -12,7 +12,7 @@ icedem_add_example(level_ice_cone level_ice_cone/main.cpp)
 if(ICEDEM_BUILD_TESTS)
   # Smoke run: a small, short case must break bonds and load the cone (exit code 0).
   add_test(NAME example_level_ice_cone_smoke
-           COMMAND level_ice_cone t_end=0.3 sheet_length=0.6 sheet_width=0.5 diameter=0.25 neck_diameter=0.12
+           COMMAND level_ice_cone t_end=0.3 ramp_time=0.1 sheet_length=0.6 sheet_width=0.5 diameter=0.25 neck_diameter=0.12
                    frame_every=0.15 output_dir=${CMAKE_CURRENT_BINARY_DIR}/smoke_cone)
   set_tests_properties(example_level_ice_cone_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   add_test(NAME example_level_ice_cone_refuses_bad_input COMMAND level_ice_cone thickness=-1)
@@ -54,7 +54,7 @@ if(ICEDEM_BUILD_TESTS)
   # run must break bonds and load the cone (exit code 0).
   add_test(NAME example_cone_parameter_study_smoke
            COMMAND cone_parameter_study thicknesses=0.1,0.12,0.15 speeds=0.5,1,1.5 layers=3 travel=0.15
-                   cone.sheet_length=0.5 cone.sheet_width=0.4 cone.diameter=0.2 cone.neck_diameter=0.1
+                   cone.sheet_length=0.5 cone.sheet_width=0.4 cone.diameter=0.2 cone.neck_diameter=0.1 cone.ramp_time=0.1
                    output_dir=${CMAKE_CURRENT_BINARY_DIR}/smoke_cone_study)
   set_tests_properties(example_cone_parameter_study_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   add_test(NAME example_cone_parameter_study_refuses_bad_input COMMAND cone_parameter_study thicknesses=0.1,-0.2)

@@ -27,6 +27,7 @@ Cone::Params small(const std::string& dir) {
   p.neck_diameter = 0.1;
   p.gap = 0.005;
   p.t_end = 0.15;
+  p.ramp_time = 0.05;  // a short start-up ramp: contact at 0.032 s, at speed from 0.05 s
   p.frame_every = 0;
   p.output_dir = (std::filesystem::temp_directory_path() / dir).string();
   return p;

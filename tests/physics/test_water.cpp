@@ -172,3 +172,42 @@ TEST_CASE("a spinning submerged sphere spins down as the drag moment law predict
   // Spinning in place costs no translation.
   CHECK(norm(sim.velocity(0)) < 1e-9);
 }
+
+TEST_CASE("a current set after initialize acts as one given in the settings, and a driven element takes a new speed") {
+  // Reference 1: the same run with the current in Settings from the start; set_water_current
+  // before initialize() must give it bit for bit (the current is read at every force
+  // evaluation; initialize() makes the first, so a change after it acts one step later).
+  const V3 u{0.3, -0.4, 0.0};
+  auto s = water_settings(0.0, 0.5, 0.01);
+  s.water.current = u;
+  icedem::Simulation<P> given(s);
+  given.add_element({0, 0, -1.0}, radius, given.add_material(of_density(rho_w)));
+  given.initialize();
+  s.water.current = {};
+  icedem::Simulation<P> later(s);
+  later.add_element({0, 0, -1.0}, radius, later.add_material(of_density(rho_w)));
+  later.set_water_current(u);
+  later.initialize();
+  given.run(500);
+  later.run(500);
+  CHECK(later.velocity(0) == given.velocity(0));
+  CHECK(later.position(0) == given.position(0));
+
+  // Reference 2: a prescribed element ignores every force and moves at its set velocity, so
+  // after n steps at v1 its position is x0 + n dt v1 (to rounding of the n additions).
+  icedem::Simulation<P> driven(water_settings(0.0, 0.5, 0.01));
+  const auto m = driven.add_material(of_density(500));
+  const auto i = driven.add_element({0, 0, -1.0}, radius, m);
+  driven.prescribe(i, true, false);
+  driven.set_prescribed_velocity({-0.5, 0, 0});
+  driven.initialize();
+  CHECK(driven.velocity(i) == V3{-0.5, 0, 0});
+  driven.run(100);
+  driven.set_prescribed_velocity({0.2, 0, 0.1});
+  driven.run(200);
+  const V3 x = driven.position(i);
+  CHECK(x.x == doctest::Approx(-0.5 * 100 * dt + 0.2 * 200 * dt).epsilon(1e-12));
+  CHECK(x.y == 0.0);
+  CHECK(x.z == doctest::Approx(-1.0 + 0.1 * 200 * dt).epsilon(1e-12));
+  CHECK(driven.velocity(i) == V3{0.2, 0, 0.1});
+}

@@ -69,6 +69,17 @@ struct DriftPass {
   }
 };
 
+/// Sets the velocity of the elements with prescribed translation.
+template <class T>
+struct SetPrescribedVelocity {
+  math::Vec3<T>* v;
+  const unsigned char* flags;
+  math::Vec3<T> value;
+  ICEDEM_HD void operator()(Index i) const {
+    if (flags[i] & fixed_translation) v[i] = value;
+  }
+};
+
 /// Pair results, stored once per pair and gathered by both ends.
 template <class T>
 struct PairOut {

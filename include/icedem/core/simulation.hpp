@@ -210,6 +210,20 @@ class Simulation {
     h_flags_.at(i) = static_cast<unsigned char>((translation ? detail::fixed_translation : 0) |
                                                 (rotation ? detail::fixed_rotation : 0));
   }
+  /// Sets the velocity of every element with prescribed translation, m/s: a driven boundary
+  /// that speeds up or stops. Before initialize() it sets their initial velocity.
+  void set_prescribed_velocity(const V3& velocity) {
+    if (!initialized_) {
+      for (std::size_t k = 0; k < h_v_.size(); ++k)
+        if (h_flags_[k] & detail::fixed_translation) h_v_[k] = velocity;
+      return;
+    }
+    launch(n_, detail::SetPrescribedVelocity<T>{thrust::raw_pointer_cast(v_.data()), thrust::raw_pointer_cast(flags_.data()),
+                                                velocity});
+  }
+  /// Changes the water current, m/s, from the next step on (a current that builds up).
+  void set_water_current(const V3& current) { settings_.water.current = current; }
+
   /// Constant external force on an element, N (tip loads, pressure).
   void set_external_force(Index i, const V3& f) {
     if (initialized_) {

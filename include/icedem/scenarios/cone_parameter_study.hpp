@@ -71,7 +71,7 @@ struct ConeParameterStudy {
       v("thicknesses", thicknesses, "m", "ice thicknesses h, comma separated, each in (0, 10] m");
       v("speeds", speeds, "m/s", "drift speeds v, comma separated, each in (0, 10] m/s");
       v("layers", layers, "-", io::range(3, 50), "HCP layers through every thickness (sets the sphere radius)");
-      v("travel", travel, "m", io::above(0.0), "ice drift after first contact; t_end = (cone.gap + travel) / v");
+      v("travel", travel, "m", io::above(0.0), "ice drift after first contact; t_end = (cone.gap + travel) / v + cone.ramp_time / 2");
       v("sheet_length_lc", sheet_length_lc, "-", io::at_least(0.0),
         "sheet length in characteristic lengths Lc of each h (0 = cone.sheet_length)");
       v("sheet_width_lc", sheet_width_lc, "-", io::at_least(0.0),
@@ -166,7 +166,8 @@ struct ConeParameterStudy {
     q.thickness = h;
     q.drift_speed = v;
     q.radius = radius_for(h, p.layers);
-    q.t_end = (q.gap + p.travel) / v;
+    // Drifted distance v (t - ramp/2) once the start-up ramp is over (LevelIceCone::drift_distance).
+    q.t_end = (q.gap + p.travel) / v + 0.5 * q.ramp_time;
     if (p.sheet_length_lc > 0 || p.sheet_width_lc > 0) {
       const double lc = analysis::characteristic_length(q.youngs_modulus, h, q.water_density);
       if (p.sheet_length_lc > 0) q.sheet_length = p.sheet_length_lc * lc;
@@ -192,7 +193,7 @@ struct ConeParameterStudy {
     owned(p.cone.thickness != d.thickness, "thickness", "thicknesses");
     owned(p.cone.drift_speed != d.drift_speed, "drift_speed", "speeds");
     owned(p.cone.radius != d.radius, "radius", "thicknesses and layers");
-    owned(p.cone.t_end != d.t_end, "t_end", "travel: t_end = (cone.gap + travel) / v");
+    owned(p.cone.t_end != d.t_end, "t_end", "travel: t_end = (cone.gap + travel) / v + cone.ramp_time / 2");
     owned(p.cone.output_dir != d.output_dir, "output_dir", "output_dir");
     owned(p.sheet_length_lc > 0 && p.cone.sheet_length != d.sheet_length, "sheet_length", "sheet_length_lc");
     owned(p.sheet_width_lc > 0 && p.cone.sheet_width != d.sheet_width, "sheet_width", "sheet_width_lc");

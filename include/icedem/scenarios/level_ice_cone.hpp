@@ -52,7 +52,12 @@ struct LevelIceCone {
     double ice_friction = 0.1;        ///< ice-ice, -
     double ice_restitution = 0.3;     ///< -
     double drift_speed = 0.5;         ///< m/s
-    double gap = 0.02;                ///< sheet front to cone face at the sheet bottom, m
+    double gap = 0.005;               ///< sheet front to cone face at the sheet bottom, m
+    // A sheet that meets the rigid cone at full speed sends a stress wave of about rho c v
+    // (135 kPa for the default ice at 0.5 m/s, five times the bond tensile strength) that
+    // shatters a small sheet: the drive and the current start from rest instead, close to the
+    // cone, so contact begins slowly.
+    double ramp_time = 0.5;           ///< the drift and the current rise linearly from 0 to drift_speed, s
     // cone
     double diameter = 0.5;            ///< waterline diameter D, m
     double cone_angle = 60.0;         ///< from the horizontal, deg
@@ -91,6 +96,7 @@ struct LevelIceCone {
       v("ice_restitution", ice_restitution, "-", io::above(0.0).upto(1.0), "ice-ice restitution");
       v("drift_speed", drift_speed, "m/s", io::above(0.0).upto(10.0), "ice drift speed");
       v("gap", gap, "m", io::at_least(0.0), "initial gap between sheet bottom and cone face");
+      v("ramp_time", ramp_time, "s", io::at_least(0.0), "drift and current rise from rest over this time (0 = start at speed)");
       v("diameter", diameter, "m", io::above(0.0), "cone waterline diameter D");
       v("cone_angle", cone_angle, "deg", io::above(0.0).below(90.0), "cone angle from the horizontal");
       v("neck_diameter", neck_diameter, "m", io::above(0.0), "neck diameter above the cone");
@@ -124,7 +130,7 @@ struct LevelIceCone {
     if (p.sheet_width < p.diameter)
       fail("sheet_width = " + std::to_string(p.sheet_width) + " m is narrower than the cone diameter " +
            std::to_string(p.diameter) + " m: the sheet would not load the whole structure; allowed range [diameter, inf)");
-    const double travel = p.drift_speed * p.t_end;
+    const double travel = drift_distance(p, p.t_end);
     if (travel <= p.gap)
       fail("the ice sheet does not reach the structure: drift_speed x t_end = " + std::to_string(travel) +
            " m is not above gap = " + std::to_string(p.gap) + " m");
@@ -136,6 +142,15 @@ struct LevelIceCone {
       fail("drift_speed x t_end = " + std::to_string(travel) + " m would drive the rigid rear rows of the sheet into "
            "the cone; allowed range (gap, sheet_length - 4 radius + gap) = (" + std::to_string(p.gap) + ", " +
            std::to_string(reach) + ") m");
+  }
+
+  /// Drift speed at time t (the linear start-up ramp), m/s, and the distance drifted by t, m.
+  static double drift_speed_at(const Params& p, double t) {
+    return p.ramp_time > 0 && t < p.ramp_time ? p.drift_speed * t / p.ramp_time : p.drift_speed;
+  }
+  static double drift_distance(const Params& p, double t) {
+    if (p.ramp_time > 0 && t < p.ramp_time) return 0.5 * p.drift_speed * t * t / p.ramp_time;
+    return p.drift_speed * (t - 0.5 * p.ramp_time);
   }
 
   /// The cone mesh: pile below, upward-breaking cone through the waterline, neck above.
@@ -168,7 +183,7 @@ struct LevelIceCone {
     s.water.density = p.water_density;
     s.water.drag_coefficient = p.drag_coefficient;
     // The current moves with the sheet, so undisturbed ice feels no drag (drifting sheet).
-    s.water.current = {-p.drift_speed, 0, 0};
+    s.water.current = {-drift_speed_at(p, 0), 0, 0};
     Simulation<Config> sim(s);
     contact::Material ice = contact::sea_ice();
     ice.density = p.ice_density;
@@ -186,7 +201,7 @@ struct LevelIceCone {
     const double x0 = bottom_radius + p.gap + p.sheet_length / 2;
     const double rear = p.sheet_length / 2 - 4 * p.radius;  // the last two rows are driven
     for (const auto& q : x) {
-      const Index i = sim.add_element({q.x + x0, q.y, q.z + shift}, p.radius, m_ice, {-p.drift_speed, 0, 0});
+      const Index i = sim.add_element({q.x + x0, q.y, q.z + shift}, p.radius, m_ice, {-drift_speed_at(p, 0), 0, 0});
       if (q.x > rear) sim.prescribe(i, true, true);
     }
     sim.set_bond_params({p.bond_modulus, p.stiffness_ratio, p.radius_multiplier, p.tensile_strength, p.shear_strength});
@@ -276,6 +291,12 @@ struct LevelIceCone {
     if (frame_steps) frames.write(sim);
     progress.update(0.0, 0);
     for (std::uint64_t k = 1; k <= total; ++k) {
+      if (p.ramp_time > 0 && double(sim.time()) < p.ramp_time) {
+        // The driven rear rows and the current follow the ramp; the ice between is pushed.
+        const double v = drift_speed_at(p, double(sim.time()) + double(sim.dt()));
+        sim.set_prescribed_velocity({-v, 0, 0});
+        sim.set_water_current({-v, 0, 0});
+      }
       sim.step();
       if (k % sample_steps == 0) {
         const auto load = sim.wall_load(0);
@@ -306,10 +327,10 @@ struct LevelIceCone {
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out.broken = sim.broken_bond_count();
     out.bonds = sim.bond_count();
-    // Steady window: from first contact plus a quarter of the remaining time (the first
-    // breaking cycle builds up the load), to the end.
+    // Steady window: from first contact (or the end of the ramp, if later) plus a quarter of the
+    // remaining time (the first breaking cycle builds up the load), to the end.
     std::size_t first = 0;
-    while (first < fx_series.size() && fx_series[first] <= 0) ++first;
+    while (first < fx_series.size() && (fx_series[first] <= 0 || t_series[first] < p.ramp_time)) ++first;
     const std::size_t start = first + (fx_series.size() - std::min(first, fx_series.size())) / 4;
     std::vector<double> steady(fx_series.begin() + std::min(start, fx_series.size()), fx_series.end());
     out.steady_from = start < t_series.size() ? t_series[start] : p.t_end;
