@@ -132,14 +132,14 @@ struct LevelIceCone {
            std::to_string(p.diameter) + " m: the sheet would not load the whole structure; allowed range [diameter, inf)");
     const double travel = drift_distance(p, p.t_end);
     if (travel <= p.gap)
-      fail("the ice sheet does not reach the structure: drift_speed x t_end = " + std::to_string(travel) +
-           " m is not above gap = " + std::to_string(p.gap) + " m");
+      fail("the ice sheet does not reach the structure: its drift by t_end, drift_speed x (t_end - ramp_time / 2) = " +
+           std::to_string(travel) + " m, is not above gap = " + std::to_string(p.gap) + " m");
     if (p.sheet_length < 8 * p.radius)
       fail("sheet_length = " + std::to_string(p.sheet_length) + " m must be at least 8 radii");
     // The two driven rear rows (4 radii) are rigid: they must not reach the cone face.
     const double reach = p.sheet_length - 4 * p.radius + p.gap;
     if (travel >= reach)
-      fail("drift_speed x t_end = " + std::to_string(travel) + " m would drive the rigid rear rows of the sheet into "
+      fail("the drift by t_end, " + std::to_string(travel) + " m, would drive the rigid rear rows of the sheet into "
            "the cone; allowed range (gap, sheet_length - 4 radius + gap) = (" + std::to_string(p.gap) + ", " +
            std::to_string(reach) + ") m");
   }
