@@ -287,7 +287,8 @@ struct ConeParameterStudy {
     std::ofstream os(file);
     os << "h_m,v_m_per_s,radius_m,spheres,bonds,dt_s,t_end_s,sheet_length_m,sheet_width_m,steady_from_s,"
           "mean_N,std_N,max_N,peak_mean_N,peak_count,dominant_frequency_Hz,breaking_length_over_h,"
-          "iso19906_N,ralston_N,mean_over_iso,broken_bonds,wall_s,backend,note\n";
+          "iso19906_N,ralston_N,mean_over_iso,broken_bonds,tensile_breaks,break_distance_median_over_h,wall_s,backend,"
+          "note\n";
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (const auto& r : rows) {
       const auto& s = r.summary;
@@ -301,7 +302,8 @@ struct ConeParameterStudy {
          << val(s.fx.peak_mean) << ',' << (r.ran ? std::to_string(s.fx.peak_count) : "nan") << ','
          << val(s.dominant_frequency) << ',' << val(s.breaking_length / r.thickness) << ',' << val(s.iso) << ','
          << val(s.ralston) << ',' << val(s.fx.mean / s.iso) << ',' << (r.ran ? std::to_string(s.broken) : "nan")
-         << ',' << val(s.wall_s) << ',' << backend << ',' << note << '\n';
+         << ',' << (r.ran ? std::to_string(s.tensile_breaks) : "nan") << ','
+         << val(s.break_distance_median / r.thickness) << ',' << val(s.wall_s) << ',' << backend << ',' << note << '\n';
     }
   }
 
@@ -358,6 +360,11 @@ struct ConeParameterStudy {
       s.iso = num("iso19906_N");
       s.ralston = num("ralston_N");
       s.broken = r.ran ? std::size_t(num("broken_bonds")) : 0;
+      // Columns added later: tables written before them read as NaN / 0.
+      if (col.count("break_distance_median_over_h")) {
+        s.break_distance_median = num("break_distance_median_over_h") * r.thickness;
+        s.tensile_breaks = r.ran ? std::size_t(num("tensile_breaks")) : 0;
+      }
       s.bonds = r.bonds;
       s.wall_s = num("wall_s");
       const std::string b = c[col.at("backend")];
@@ -456,8 +463,8 @@ struct ConeParameterStudy {
     char buf[512];
     os << "\ncone parameter study: " << o.rows.size() << " runs in " << o.wall_s << " s; table "
        << (std::filesystem::path(p.output_dir) / "study.csv").string() << "\n";
-    std::snprintf(buf, sizeof buf, "%7s %6s %11s %11s %11s %11s %11s %8s %7s %8s\n", "h [m]", "v[m/s]", "mean [N]",
-                  "max [N]", "peaks [N]", "ISO [N]", "Ralston [N]", "mean/ISO", "L_b/h", "wall [s]");
+    std::snprintf(buf, sizeof buf, "%7s %6s %11s %11s %11s %11s %11s %8s %7s %7s %8s\n", "h [m]", "v[m/s]", "mean [N]",
+                  "max [N]", "peaks [N]", "ISO [N]", "Ralston [N]", "mean/ISO", "L_b/h", "L_t/h", "wall [s]");
     os << buf;
     bool all_good = !o.rows.empty();
     for (const auto& r : o.rows) {
@@ -467,15 +474,15 @@ struct ConeParameterStudy {
       if (!r.ran) {
         std::snprintf(buf, sizeof buf, "%7.4g %6.3g  %s\n", r.thickness, r.speed, r.note.c_str());
       } else {
-        std::snprintf(buf, sizeof buf, "%7.4g %6.3g %11.4g %11.4g %11.4g %11.4g %11.4g %8.3g %7.3g %8.1f%s\n",
+        std::snprintf(buf, sizeof buf, "%7.4g %6.3g %11.4g %11.4g %11.4g %11.4g %11.4g %8.3g %7.3g %7.3g %8.1f%s\n",
                       r.thickness, r.speed, s.fx.mean, s.fx.max, s.fx.peak_mean, s.iso, s.ralston, s.fx.mean / s.iso,
-                      s.breaking_length / r.thickness, s.wall_s,
+                      s.breaking_length / r.thickness, s.break_distance_median / r.thickness, s.wall_s,
                       good ? "" : (s.broken == 0 ? "  no bond broke" : "  mean load not positive"));
       }
       os << buf;
     }
     os << "(mean, max and mean of peaks of -Fx over each run's steady window; ISO 19906 and Ralston with sigma_f = "
-       << p.cone.flexural_strength << " Pa, E = " << p.cone.youngs_modulus << " Pa; L_b = v / f_dominant)\n";
+       << p.cone.flexural_strength << " Pa, E = " << p.cone.youngs_modulus << " Pa; L_b = v / f_dominant; L_t = median distance of the tensile breaks from the waterline circle)\n";
     return all_good ? 0 : 1;
   }
 };
