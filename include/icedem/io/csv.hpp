@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <map>
 #include <optional>
+#include <sstream>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -195,6 +197,40 @@ inline std::vector<std::string_view> csv_split(std::string_view line) {
   }
   if (!have_header) throw std::runtime_error("read_csv: " + path.string() + " has no header row");
   return table;
+}
+
+/// A results table of text cells (names, notes and numbers side by side), as the studies write
+/// and read back to merge runs: the position of each header name, and each row's cells padded to
+/// the header's width (a row may lack only its last cell, an empty note).
+struct TextTable {
+  std::map<std::string, std::size_t> column;
+  std::vector<std::vector<std::string>> rows;
+};
+
+/// Reads such a table; throws std::runtime_error naming the file when it cannot be read, when
+/// its header does not start with `header_prefix` (then it is not a `kind`), or for a short row.
+[[nodiscard]] inline TextTable read_text_table(const std::filesystem::path& file, std::string_view header_prefix,
+                                               std::string_view kind) {
+  std::ifstream is(file);
+  if (!is) throw std::runtime_error("from_tables: cannot read " + file.string());
+  std::string line;
+  std::getline(is, line);
+  if (!line.starts_with(header_prefix)) throw std::runtime_error(file.string() + " is not a " + std::string(kind));
+  TextTable t;
+  {
+    std::stringstream hs(line);
+    std::size_t k = 0;
+    for (std::string name; std::getline(hs, name, ',');) t.column[name] = k++;
+  }
+  while (std::getline(is, line)) {
+    std::vector<std::string> c;
+    std::stringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, ',');) c.push_back(cell);
+    if (c.size() + 1 < t.column.size()) throw std::runtime_error(file.string() + ": short row \"" + line + "\"");
+    c.resize(t.column.size());
+    t.rows.push_back(std::move(c));
+  }
+  return t;
 }
 
 }  // namespace icedem::io

@@ -310,23 +310,10 @@ struct ConeParameterStudy {
   /// The rows of a study.csv that write_table wrote (from_tables); `backend` collects the
   /// backends named in them. Throws std::runtime_error naming the file for anything else.
   static std::vector<Row> read_table(const std::filesystem::path& file, std::string& backend) {
-    std::ifstream is(file);
-    if (!is) throw std::runtime_error("from_tables: cannot read " + file.string());
-    std::string line;
-    std::getline(is, line);
-    if (!line.starts_with("h_m,v_m_per_s,")) throw std::runtime_error(file.string() + " is not a study.csv");
-    std::map<std::string, std::size_t> col;
-    {
-      std::stringstream hs(line);
-      std::size_t k = 0;
-      for (std::string name; std::getline(hs, name, ',');) col[name] = k++;
-    }
+    const io::TextTable table = io::read_text_table(file, "h_m,v_m_per_s,", "study.csv");
+    const auto& col = table.column;
     std::vector<Row> rows;
-    while (std::getline(is, line)) {
-      std::vector<std::string> c;
-      std::stringstream ls(line);
-      for (std::string cell; std::getline(ls, cell, ',');) c.push_back(cell);
-      c.resize(col.size());
+    for (const auto& c : table.rows) {
       auto num = [&](const char* name) {
         const auto it = col.find(name);
         if (it == col.end()) throw std::runtime_error(file.string() + " has no column " + name);

@@ -318,27 +318,13 @@ struct SizeEffectStudy {
   /// Rows of a table.csv written by write_table; the backend of the last row read goes to
   /// backend. Throws std::runtime_error for a file that is not such a table.
   static std::vector<Row> read_table(const std::filesystem::path& file, std::string& backend) {
-    std::ifstream is(file);
-    if (!is) throw std::runtime_error("from_tables: cannot read " + file.string());
+    const io::TextTable table = io::read_text_table(file, "test,specimen_mm,", "study table.csv");
+    const auto& col = table.column;
     std::vector<Row> rows;
-    std::string line;
-    std::getline(is, line);
-    if (!line.starts_with("test,specimen_mm,")) throw std::runtime_error(file.string() + " is not a study table.csv");
-    std::map<std::string, std::size_t> col;
-    {
-      std::stringstream hs(line);
-      std::size_t k = 0;
-      for (std::string name; std::getline(hs, name, ',');) col[name] = k++;
-    }
     for (const char* need : {"test", "specimen_mm", "L_m", "D_m", "D_over_L", "particles", "bonds", "E_Pa", "E_alt_Pa",
                              "sigma_c_Pa", "sigma_f_Pa", "run_time_s", "steps", "backend"})
       if (!col.count(need)) throw std::runtime_error(file.string() + " has no column " + need);
-    while (std::getline(is, line)) {
-      std::vector<std::string> c;
-      std::stringstream ls(line);
-      for (std::string cell; std::getline(ls, cell, ',');) c.push_back(cell);
-      if (c.size() < col.size() - 1) throw std::runtime_error(file.string() + ": short row \"" + line + "\"");
-      c.resize(col.size());
+    for (const auto& c : table.rows) {
       auto num = [&](const char* name) { return std::stod(c[col.at(name)]); };
       Row r;
       r.test = c[col.at("test")];
