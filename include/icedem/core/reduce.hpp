@@ -67,9 +67,5 @@ struct Plus {
   template <class V>
   ICEDEM_HD V operator()(const V& a, const V& b) const { return a + b; }
 };
-struct Max {
-  template <class V>
-  ICEDEM_HD V operator()(const V& a, const V& b) const { return a < b ? b : a; }
-};
 
 }  // namespace icedem::detail
