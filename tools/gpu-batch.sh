@@ -9,7 +9,8 @@
 #       cone-study (examples/cone_parameter_study on bench/cases/cone_study.cfg; cone-study-rest: the
 #       cases h = 0.15 m at 1.4 m/s and h = 0.2 m, when the first call ran out of time),
 #       profile (ncu per-kernel times of a few full-scale steps),
-#       study-compression, study-bending (size-effect study, the docs' D/L lists), slab.
+#       study-compression, study-bending (size-effect study, the docs' D/L lists), slab,
+#       cuda-tests (CUDA backend against the Serial oracle; needs icedem_cuda_tests in TARGETS).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${OUT:-out/gpu}
@@ -20,7 +21,7 @@ nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | 
 git rev-parse --short HEAD 2>/dev/null | sed 's/^/commit /' | tee -a "$out/batch.log"
 targets=${TARGETS:-"level_ice_cone_cuda size_effect_study_cuda bonded_slab_cuda"}
 t0=$(date +%s)
-cmake -S . -B $build -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90 -DICEDEM_BUILD_TESTS=OFF \
+cmake -S . -B $build -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90 -DICEDEM_BUILD_TESTS=ON \
   -DICEDEM_BUILD_EXAMPLES=ON > "$out/configure.log" 2>&1
 cmake --build $build -j "$(nproc)" --target $targets > "$out/build.log" 2>&1 || { tail -40 "$out/build.log"; exit 1; }
 if [ -z "${TARGETS:-}" ] && [ -f examples/cone_parameter_study/main_cuda.cu ]; then
@@ -58,6 +59,7 @@ for spec in "$@"; do
                  bending_specimens=none output_dir=$runs/study_compression ;;
     study-bending) timeout "$limit" $ex/size_effect_study_cuda compression_specimens=none \
                  bending_d_over_l=0.3333333333,0.25,0.2,0.1666666667,0.125 output_dir=$runs/study_bending ;;
+    cuda-tests) timeout "$limit" $build/tests/cuda/icedem_cuda_tests --duration=true | tail -25 ;;
     slab) timeout "$limit" $build/bench/bonded_slab_cuda 10000000 100 ;;
     *) echo "unknown job $job" ;;
   esac

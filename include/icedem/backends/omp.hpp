@@ -2,6 +2,11 @@
 // OpenMP host backend: thrust::omp over host memory. Needs the icedem::omp target.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+
+#include <thrust/for_each.h>
+#include <thrust/iterator/counting_iterator.h>
 #include <thrust/system/omp/execution_policy.h>
 #include <thrust/system/omp/vector.h>
 
@@ -19,6 +24,10 @@ struct Omp {
   static constexpr const char* name = "omp";
   static constexpr bool is_host = true;
   static auto policy() { return thrust::omp::par; }
+  template <class F>
+  static void for_each(std::size_t n, const F& f) {
+    thrust::for_each_n(policy(), thrust::counting_iterator<std::uint32_t>(0), n, f);
+  }
   static void synchronize() {}
 };
 static_assert(Backend<Omp>);

@@ -12,7 +12,17 @@
 #include "icedem/integrators/concepts.hpp"
 #include "icedem/shapes/triangle.hpp"
 
+// Blocks of 256 threads per multiprocessor that the CUDA backend asks of the heavy passes
+// (backends/cuda.hpp, __launch_bounds__): it caps their registers at 65536 / (256 blocks).
+// Compiled without a cap (1) BondPass took 106 registers and ElementPass 128, 2 blocks = 25 %
+// occupancy, and both ran far below the card's bandwidth (ncu, H200, bench/RESULTS.md).
+#ifndef ICEDEM_CUDA_PASS_BLOCKS
+#define ICEDEM_CUDA_PASS_BLOCKS 3
+#endif
+
 namespace icedem::detail {
+
+inline constexpr int pass_blocks = ICEDEM_CUDA_PASS_BLOCKS;
 
 /// Element flags: prescribed translation keeps v, prescribed rotation keeps w.
 inline constexpr unsigned char fixed_translation = 1;
@@ -96,6 +106,7 @@ struct PairOut {
 /// about 130 bytes of writes per pair and step).
 template <class Shape, class Law, class BondState, class T>
 struct ContactPass {
+  static constexpr int cuda_min_blocks = pass_blocks;
   ElementView<T> e;
   const Index* pi;
   const Index* pj;
@@ -140,6 +151,7 @@ struct ContactPass {
 /// Bonds: one law evaluation per bond; the step of failure and its place are recorded.
 template <class BondLaw, class T>
 struct BondPass {
+  static constexpr int cuda_min_blocks = pass_blocks;
   ElementView<T> e;
   const Index* bi;
   const Index* bj;
@@ -180,45 +192,28 @@ struct WallView {
   const PairIndex* offset;             // rows by element
   const unsigned* triangle;            // candidate triangle of each row entry
   History* history;
-  math::Vec3<T>* wall_force;           // force on the wall, N
+  math::Vec3<T>* wall_force;           // force on the wall, N (the element feels its opposite)
   math::Vec3<T>* wall_moment;          // moment on the wall about its pivot, N m
+  math::Vec3<T>* element_torque;       // torque on the element, arm included, N m
   const Triangle<T>* triangles;        // current placement
   const unsigned* wall_of;             // wall of each triangle
   const WallMotion<T>* motion;
   const unsigned* wall_material;
 };
 
-/// Gathers every force on an element in a fixed order (pairs by i, pairs by j, bonds by i,
-/// bonds by j, walls, water, gravity), applies local damping and finishes the step.
-template <class Shape, class Law, class Integrator, class T>
-struct ElementPass {
+/// Element-wall contacts: one law evaluation per candidate row, written per row (the load on
+/// the wall, and the torque on the element) for ElementPass to gather. A pass of its own, not
+/// part of ElementPass: few elements touch a wall, and the triangle geometry and the contact law
+/// would raise the registers of every element's gather (measured 128 per thread with them).
+template <class Shape, class Law, class T>
+struct WallPass {
   ElementView<T> e;
-  Rows contacts;
-  PairOut<T> contact_out;
-  Rows bonds;
-  PairOut<T> bond_out;
-  bool has_bonds;
   WallView<T, typename Law::History> walls;
   const contact::PairMaterial<T>* pair_table;
   unsigned n_materials;
-  Water<T> water;
-  math::Vec3<T> gravity;
-  T local_damping;
   T time;
   T dt;
   Law law;
-
-  ICEDEM_HD static void gather(Index i, const Rows& rows, const PairOut<T>& out, math::Vec3<T>& f, math::Vec3<T>& t) {
-    for (PairIndex q = rows.offset[i]; q < rows.offset[i + 1]; ++q) {
-      f += out.force[q];
-      t += out.torque_i[q];
-    }
-    for (PairIndex q = rows.offset_j[i]; q < rows.offset_j[i + 1]; ++q) {
-      const PairIndex p = rows.by_j[q];
-      f -= out.force[p];
-      t += out.torque_j[p];
-    }
-  }
 
   /// The contact of row entry q (closest point `point`, squared distance d2, on `feature`) is
   /// dropped when its point also lies on another touching triangle o that reaches the sphere
@@ -256,14 +251,11 @@ struct ElementPass {
   }
 
   ICEDEM_HD void operator()(Index i) const {
+    const PairIndex begin = walls.offset[i], end = walls.offset[i + 1];
+    if (begin == end) return;
     const math::Vec3<T> x = e.x[i], v = e.v[i], w = e.w[i];
     const T r = e.radius[i], m = e.mass[i];
-    math::Vec3<T> f = e.f_ext[i] + gravity * m, t{};
-    gather(i, contacts, contact_out, f, t);
-    if (has_bonds) gather(i, bonds, bond_out, f, t);
-
     const T r2 = r * r;
-    const PairIndex begin = walls.offset[i], end = walls.offset[i + 1];
     // A contact passing onto a neighbouring triangle (its old row now shadowed by the new one)
     // keeps its tangential history: hand it over before the new row's law is evaluated.
     for (PairIndex q = begin; q < end; ++q) {
@@ -287,6 +279,7 @@ struct ElementPass {
         walls.history[q] = {};
         walls.wall_force[q] = {};
         walls.wall_moment[q] = {};
+        walls.element_torque[q] = {};
         continue;
       }
       const unsigned wall = walls.wall_of[tri_id];
@@ -297,10 +290,53 @@ struct ElementPass {
                                            motion.angular_velocity - w};
       const auto& pm = pair_table[e.material[i] * n_materials + walls.wall_material[wall]];
       const contact::ContactForce<T> cf = law(pm, pc.geometry, rel, walls.history[q], dt);
-      f += cf.force;
-      t += math::cross(arm, cf.force) + cf.moment;
       walls.wall_force[q] = -cf.force;
       walls.wall_moment[q] = math::cross(pc.point - motion.pivot_at(time), -cf.force) - cf.moment;
+      walls.element_torque[q] = math::cross(arm, cf.force) + cf.moment;
+    }
+  }
+};
+
+/// Gathers every force on an element in a fixed order (pairs by i, pairs by j, bonds by i,
+/// bonds by j, walls, water, gravity), applies local damping and finishes the step.
+template <class Integrator, class T>
+struct ElementPass {
+  static constexpr int cuda_min_blocks = pass_blocks;
+  ElementView<T> e;
+  Rows contacts;
+  PairOut<T> contact_out;
+  Rows bonds;
+  PairOut<T> bond_out;
+  bool has_bonds;
+  const PairIndex* wall_offset;              // wall-contact rows by element
+  const math::Vec3<T>* wall_force;           // on the wall: the element feels the opposite
+  const math::Vec3<T>* wall_element_torque;  // on the element
+  Water<T> water;
+  math::Vec3<T> gravity;
+  T local_damping;
+  T dt;
+
+  ICEDEM_HD static void gather(Index i, const Rows& rows, const PairOut<T>& out, math::Vec3<T>& f, math::Vec3<T>& t) {
+    for (PairIndex q = rows.offset[i]; q < rows.offset[i + 1]; ++q) {
+      f += out.force[q];
+      t += out.torque_i[q];
+    }
+    for (PairIndex q = rows.offset_j[i]; q < rows.offset_j[i + 1]; ++q) {
+      const PairIndex p = rows.by_j[q];
+      f -= out.force[p];
+      t += out.torque_j[p];
+    }
+  }
+
+  ICEDEM_HD void operator()(Index i) const {
+    const math::Vec3<T> x = e.x[i], v = e.v[i], w = e.w[i];
+    const T r = e.radius[i], m = e.mass[i];
+    math::Vec3<T> f = e.f_ext[i] + gravity * m, t{};
+    gather(i, contacts, contact_out, f, t);
+    if (has_bonds) gather(i, bonds, bond_out, f, t);
+    for (PairIndex q = wall_offset[i]; q < wall_offset[i + 1]; ++q) {
+      f -= wall_force[q];
+      t += wall_element_torque[q];
     }
 
     const WaterLoad<T> wl = water_load(water, -gravity.z, x, v, w, r);

@@ -491,7 +491,7 @@ class Simulation {
     add(bi_); add(bj_); add(bond_offset_); add(bond_by_j_); add(bond_offset_j_); add(bond_state_);
     add(bond_force_); add(bond_torque_i_); add(bond_torque_j_); add(break_step_); add(break_point_);
     add(cells_.keys); add(cells_.sorted); add(cells_.begin); add(cells_.end);
-    add(wc_offset_); add(wc_triangle_); add(wc_history_); add(wc_force_); add(wc_moment_);
+    add(wc_offset_); add(wc_triangle_); add(wc_history_); add(wc_force_); add(wc_moment_); add(wc_torque_);
     return b;
   }
 
@@ -512,8 +512,7 @@ class Simulation {
 
   template <class F>
   static void launch(std::size_t n, const F& f) {
-    if (n == 0) return;
-    thrust::for_each_n(Backend::policy(), thrust::counting_iterator<Index>(0), n, f);
+    Backend::for_each(n, f);
   }
 
   void require_building(const char* what) const {
@@ -788,6 +787,7 @@ class Simulation {
     }
     wc_force_.resize(nq);
     wc_moment_.resize(nq);
+    wc_torque_.resize(nq);
   }
 
   void force_pass(T dt) {
@@ -818,13 +818,16 @@ class Simulation {
     const detail::WallView<T, History> wv{
         thrust::raw_pointer_cast(wc_offset_.data()),   thrust::raw_pointer_cast(wc_triangle_.data()),
         thrust::raw_pointer_cast(wc_history_.data()),  thrust::raw_pointer_cast(wc_force_.data()),
-        thrust::raw_pointer_cast(wc_moment_.data()),   thrust::raw_pointer_cast(tri_cur_.data()),
-        thrust::raw_pointer_cast(tri_wall_.data()),    thrust::raw_pointer_cast(wall_motion_.data()),
-        thrust::raw_pointer_cast(wall_material_.data())};
-    launch(n_, detail::ElementPass<Shape, Law, Integrator, T>{ev, crows, cout, brows, bout, BondLaw::enabled, wv,
-                                                               thrust::raw_pointer_cast(pair_table_.data()), n_materials_,
-                                                               settings_.water, settings_.gravity, settings_.local_damping,
-                                                               time_, dt, Law{}});
+        thrust::raw_pointer_cast(wc_moment_.data()),   thrust::raw_pointer_cast(wc_torque_.data()),
+        thrust::raw_pointer_cast(tri_cur_.data()),     thrust::raw_pointer_cast(tri_wall_.data()),
+        thrust::raw_pointer_cast(wall_motion_.data()), thrust::raw_pointer_cast(wall_material_.data())};
+    if (!walls_.empty()) {
+      launch(n_, detail::WallPass<Shape, Law, T>{ev, wv, thrust::raw_pointer_cast(pair_table_.data()), n_materials_, time_,
+                                                 dt, Law{}});
+    }
+    launch(n_, detail::ElementPass<Integrator, T>{ev, crows, cout, brows, bout, BondLaw::enabled, wv.offset,
+                                                  wv.wall_force, wv.element_torque, settings_.water, settings_.gravity,
+                                                  settings_.local_damping, dt});
   }
 
   Settings<T> settings_;
@@ -883,7 +886,7 @@ class Simulation {
   vec<PairIndex> wc_offset_, old_wc_offset_;
   vec<unsigned> wc_triangle_, old_wc_triangle_;
   vec<History> wc_history_, old_wc_history_;
-  vec<V3> wc_force_, wc_moment_;
+  vec<V3> wc_force_, wc_moment_, wc_torque_;
 
   // reduction scratch
   mutable vec<T> scalar_scratch_;
