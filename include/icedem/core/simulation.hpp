@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -26,6 +27,7 @@
 #include "icedem/core/reduce.hpp"
 #include "icedem/core/stability.hpp"
 #include "icedem/geometry/mesh.hpp"
+#include "icedem/io/archive.hpp"
 #include "icedem/neighbor/pair_list.hpp"
 
 namespace icedem {
@@ -495,7 +497,151 @@ class Simulation {
     return b;
   }
 
+  // ---- checkpoints -------------------------------------------------------------------------
+
+  /// Writes everything a step reads before it writes it (element state, pair and wall-contact
+  /// lists with their histories and outputs, bond states and break log, clocks, the current),
+  /// so that a simulation built the same way and restored from the file continues bit for bit
+  /// on any backend of this build. The file is written beside `path` and renamed over it: a run
+  /// killed while writing keeps its previous checkpoint.
+  void save_checkpoint(const std::filesystem::path& path) const {
+    require_initialized();
+    io::ArchiveWriter a(path);
+    a.value("scalar_bytes", static_cast<std::uint32_t>(sizeof(T)));
+    a.value("fingerprint", fingerprint());
+    a.value("step", step_);
+    a.value("rebuilds", rebuilds_);
+    a.value("time", time_);
+    a.value("t_build", t_build_);
+    a.value("current", settings_.water.current);
+    a.array("x", to_host(x_));
+    a.array("v", to_host(v_));
+    a.array("w", to_host(w_));
+    a.array("f", to_host(f_));
+    a.array("t", to_host(t_));
+    a.array("f_ext", to_host(f_ext_));
+    a.array("x_ref", to_host(x_ref_));
+    a.array("moved", to_host(moved_));
+    a.array("pair_i", to_host(pairs_.i));
+    a.array("pair_j", to_host(pairs_.j));
+    a.array("pair_offset", to_host(pairs_.offset));
+    a.array("pair_by_j", to_host(pairs_.by_j));
+    a.array("pair_offset_j", to_host(pairs_.offset_j));
+    a.array("pair_history", to_host(pair_history_));
+    a.array("pair_bond", to_host(pair_bond_));
+    a.array("pair_force", to_host(pair_force_));
+    a.array("pair_torque_i", to_host(pair_torque_i_));
+    a.array("pair_torque_j", to_host(pair_torque_j_));
+    a.array("pair_energy", to_host(pair_energy_));
+    a.array("bond_state", to_host(bond_state_));
+    a.array("bond_force", to_host(bond_force_));
+    a.array("bond_torque_i", to_host(bond_torque_i_));
+    a.array("bond_torque_j", to_host(bond_torque_j_));
+    a.array("break_step", to_host(break_step_));
+    a.array("break_point", to_host(break_point_));
+    a.array("wall_offset", to_host(wc_offset_));
+    a.array("wall_triangle", to_host(wc_triangle_));
+    a.array("wall_history", to_host(wc_history_));
+    a.array("wall_force", to_host(wc_force_));
+    a.array("wall_moment", to_host(wc_moment_));
+    a.array("wall_torque", to_host(wc_torque_));
+    a.commit();
+  }
+
+  /// Continues from a checkpoint of save_checkpoint(): call after initialize() on a simulation
+  /// built exactly as the one that wrote it (same elements, bonds, walls, materials, settings).
+  /// A checkpoint of another model (its fingerprint: element count, radii, masses, flags,
+  /// materials, bond ends, wall triangles and the time step) is refused before any state changes.
+  void restore_checkpoint(const std::filesystem::path& path) {
+    require_initialized();
+    io::ArchiveReader a(path);
+    const auto bytes = a.value<std::uint32_t>("scalar_bytes");
+    if (bytes != sizeof(T))
+      throw std::runtime_error(path.string() + " holds " + std::to_string(bytes * 8) + "-bit scalars, this simulation uses " +
+                               std::to_string(sizeof(T) * 8));
+    const auto fp = a.value<std::uint64_t>("fingerprint");
+    if (fp != fingerprint())
+      throw std::runtime_error(path.string() + " was written by another model (its fingerprint of elements, bonds, walls and "
+                               "time step differs): build the simulation with the parameters of the run that wrote it");
+    const std::int64_t n = n_, nb = static_cast<std::int64_t>(bi_.size());
+    const auto step = a.value<std::uint64_t>("step");
+    const auto rebuilds = a.value<std::uint64_t>("rebuilds");
+    const auto time = a.value<T>("time");
+    const auto t_build = a.value<T>("t_build");
+    const auto current = a.value<V3>("current");
+    // Read everything before touching the state: a bad file leaves the simulation as it was.
+    auto x = a.array<V3>("x", n), v = a.array<V3>("v", n), w = a.array<V3>("w", n), f = a.array<V3>("f", n),
+         t = a.array<V3>("t", n), f_ext = a.array<V3>("f_ext", n), x_ref = a.array<V3>("x_ref", n);
+    auto moved = a.array<unsigned>("moved", 1);
+    auto pi = a.array<Index>("pair_i");
+    const std::int64_t np = static_cast<std::int64_t>(pi.size());
+    auto pj = a.array<Index>("pair_j", np);
+    auto poff = a.array<PairIndex>("pair_offset", n + 1), pbyj = a.array<PairIndex>("pair_by_j", np),
+         poffj = a.array<PairIndex>("pair_offset_j", n + 1);
+    auto phist = a.array<History>("pair_history", np);
+    auto pbond = a.array<PairIndex>("pair_bond", np);
+    auto pf = a.array<V3>("pair_force", np), pti = a.array<V3>("pair_torque_i", np), ptj = a.array<V3>("pair_torque_j", np);
+    auto pe = a.array<T>("pair_energy", np);
+    auto bstate = a.array<BondState>("bond_state", nb);
+    auto bf = a.array<V3>("bond_force", nb), bti = a.array<V3>("bond_torque_i", nb), btj = a.array<V3>("bond_torque_j", nb);
+    auto bstep = a.array<std::uint32_t>("break_step", nb);
+    auto bpoint = a.array<V3>("break_point", nb);
+    auto woff = a.array<PairIndex>("wall_offset", n + 1);
+    auto wtri = a.array<unsigned>("wall_triangle");
+    const std::int64_t nq = static_cast<std::int64_t>(wtri.size());
+    auto whist = a.array<History>("wall_history", nq);
+    auto wf = a.array<V3>("wall_force", nq), wm = a.array<V3>("wall_moment", nq), wt = a.array<V3>("wall_torque", nq);
+
+    step_ = step;
+    rebuilds_ = rebuilds;
+    time_ = time;
+    t_build_ = t_build;
+    settings_.water.current = current;
+    from_host(x_, x); from_host(v_, v); from_host(w_, w); from_host(f_, f); from_host(t_, t);
+    from_host(f_ext_, f_ext); from_host(x_ref_, x_ref); from_host(moved_, moved);
+    from_host(pairs_.i, pi); from_host(pairs_.j, pj); from_host(pairs_.offset, poff); from_host(pairs_.by_j, pbyj);
+    from_host(pairs_.offset_j, poffj); from_host(pair_history_, phist); from_host(pair_bond_, pbond);
+    from_host(pair_force_, pf); from_host(pair_torque_i_, pti); from_host(pair_torque_j_, ptj); from_host(pair_energy_, pe);
+    from_host(bond_state_, bstate); from_host(bond_force_, bf); from_host(bond_torque_i_, bti);
+    from_host(bond_torque_j_, btj); from_host(break_step_, bstep); from_host(break_point_, bpoint);
+    from_host(wc_offset_, woff); from_host(wc_triangle_, wtri); from_host(wc_history_, whist);
+    from_host(wc_force_, wf); from_host(wc_moment_, wm); from_host(wc_torque_, wt);
+    place_walls();
+    Backend::synchronize();
+  }
+
  private:
+  /// FNV-1a over what defines the model; equal for two simulations built the same way.
+  std::uint64_t fingerprint() const {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](const void* p, std::size_t n) {
+      const auto* b = static_cast<const unsigned char*>(p);
+      for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
+    };
+    auto mix_all = [&](const auto& d) {
+      const auto host = to_host(d);
+      const std::uint64_t count = host.size();
+      mix(&count, sizeof count);
+      mix(host.data(), host.size() * sizeof(host[0]));
+    };
+    mix(&n_, sizeof n_);
+    mix(&dt_, sizeof dt_);
+    mix_all(radius_);
+    mix_all(mass_);
+    mix_all(flags_);
+    mix_all(material_);
+    mix_all(bi_);
+    mix_all(bj_);
+    mix_all(tri_ref_);
+    return h;
+  }
+
+  template <class U>
+  static void from_host(vec<U>& d, const std::vector<U>& h) {
+    d.resize(h.size());
+    thrust::copy(h.begin(), h.end(), d.begin());
+  }
+
   struct WallHost {
     std::string name;
     unsigned material = 0;
