@@ -6,6 +6,7 @@
 #include "icedem/icedem.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
 namespace {
@@ -80,4 +81,27 @@ TEST_CASE("cuda: two runs are bit-identical and break the same bonds") {
   const double nh = double(h.broken_bond_count()), nd = double(a.broken_bond_count());
   MESSAGE("broken bonds: serial " << nh << ", cuda " << nd);
   CHECK(std::abs(nh - nd) <= 0.05 * nh + 1);
+}
+
+TEST_CASE("cuda: a run continued from its checkpoint is bit-identical; the serial backend reads it too") {
+  const auto file = std::filesystem::temp_directory_path() / "icedem_cuda_checkpoint.bin";
+  auto whole = make_block<backends::Cuda>(2e4);
+  whole.run(1500);
+  whole.save_checkpoint(file);
+  whole.run(1500);
+  auto resumed = make_block<backends::Cuda>(2e4);
+  resumed.restore_checkpoint(file);
+  resumed.run(1500);
+  const auto sa = whole.state(), sb = resumed.state();
+  CHECK((sa.x == sb.x && sa.v == sb.v && sa.w == sb.w));
+  CHECK(whole.broken_bond_count() == resumed.broken_bond_count());
+  CHECK(whole.broken_bond_count() > 0);
+  // Same layout on host and device: the serial oracle continues the CUDA run, within the
+  // round-off of the two backends (FMA contraction), i.e. the tolerance of the test above.
+  auto host = make_block<backends::Serial>(2e4);
+  host.restore_checkpoint(file);
+  CHECK(host.step_count() == 1500);
+  host.run(1500);
+  const double nh = double(host.broken_bond_count()), nd = double(whole.broken_bond_count());
+  CHECK(std::abs(nh - nd) <= 0.05 * nd + 1);
 }

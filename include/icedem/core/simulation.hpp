@@ -502,8 +502,9 @@ class Simulation {
   /// Writes everything a step reads before it writes it (element state, pair and wall-contact
   /// lists with their histories and outputs, bond states and break log, clocks, the current),
   /// so that a simulation built the same way and restored from the file continues bit for bit
-  /// on any backend of this build. The file is written beside `path` and renamed over it: a run
-  /// killed while writing keeps its previous checkpoint.
+  /// on the backend that wrote it (host and CUDA share the layout: another backend continues
+  /// within its round-off). The file is written beside `path` and renamed over it: a run killed
+  /// while writing keeps its previous checkpoint.
   void save_checkpoint(const std::filesystem::path& path) const {
     require_initialized();
     io::ArchiveWriter a(path);
