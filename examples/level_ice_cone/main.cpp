@@ -16,8 +16,9 @@ int main(int argc, char** argv) try {
   const auto params = io::parse<Scenario::Params>(argc, argv);
   auto sim = Scenario::build<Config>(params);
   const auto summary = Scenario::run(sim, params);
-  std::cout << "outputs in " << params.output_dir
-            << ": loads.csv, breaks.csv, psd.csv, loads.png, psd.png, summary.txt, vtk/*.pvd\n";
+  std::cout << "outputs in " << params.output_dir << ": loads.csv, breaks.csv, psd.csv, loads.png, psd.png, summary.txt"
+            << (params.frame_every > 0 ? ", vtk/*.pvd" : "")
+            << (params.checkpoint_every > 0 || params.wall_limit > 0 ? ", checkpoint.bin" : "") << '\n';
   std::ofstream file(std::filesystem::path(params.output_dir) / "summary.txt");
   Scenario::print_summary(file, summary, params);
   return Scenario::print_summary(std::cout, summary, params);

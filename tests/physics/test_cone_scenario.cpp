@@ -77,3 +77,58 @@ TEST_CASE("cone scenario: a small run breaks bonds, pushes the cone along the dr
       CHECK(loads == first);  // determinism (DESIGN.md sec. 5): same input, same bits
   }
 }
+
+TEST_CASE("cone scenario: a run stopped by wall_limit and resumed writes the records of the uncut run") {
+  const auto whole_p = small("icedem_cone_whole");
+  std::filesystem::remove_all(whole_p.output_dir);
+  auto whole = Cone::build<Config>(whole_p);
+  std::ostringstream log;
+  const auto ref = Cone::run(whole, whole_p, log);
+  const auto ref_dir = std::filesystem::path(whole_p.output_dir);
+
+  // Part one stops at its first sample (a wall limit no step can meet), part two ends at
+  // t = 0.1 s with a checkpoint every 0.02 s, part three raises t_end to the uncut run's.
+  auto p = small("icedem_cone_parts");
+  std::filesystem::remove_all(p.output_dir);
+  p.wall_limit = 1e-9;
+  {
+    auto sim = Cone::build<Config>(p);
+    const auto s = Cone::run(sim, p, log);
+    CHECK(s.stopped_at > 0);
+    CHECK(s.stopped_at < 0.01);
+    std::ostringstream text;
+    CHECK(Cone::print_summary(text, s, p) == 0);  // a part is not judged
+    CHECK(text.str().find("resume=1 continues") != std::string::npos);
+  }
+  p.wall_limit = 0;
+  p.resume = 1;
+  p.t_end = 0.1;
+  p.checkpoint_every = 0.02;
+  {
+    auto sim = Cone::build<Config>(p);
+    const auto s = Cone::run(sim, p, log);
+    CHECK(s.stopped_at == 0);
+  }
+  p.t_end = whole_p.t_end;
+  p.checkpoint_every = 0;
+  auto sim = Cone::build<Config>(p);
+  const auto s = Cone::run(sim, p, log);
+  const auto dir = std::filesystem::path(p.output_dir);
+  CHECK(slurp(dir / "loads.csv") == slurp(ref_dir / "loads.csv"));
+  CHECK(slurp(dir / "breaks.csv") == slurp(ref_dir / "breaks.csv"));
+  CHECK(s.fx.mean == ref.fx.mean);
+  CHECK(s.fx.peak_mean == ref.fx.peak_mean);
+  CHECK(s.tensile_breaks == ref.tensile_breaks);
+  CHECK(s.broken == ref.broken);
+  CHECK(s.simulated_s < 0.9 * whole_p.t_end);  // the last part ran only from t = 0.1 s
+
+  // Resuming where no checkpoint exists, or with frames, is refused before anything is written.
+  auto none = small("icedem_cone_no_checkpoint");
+  std::filesystem::remove_all(none.output_dir);
+  none.resume = 1;
+  auto fresh = Cone::build<Config>(none);
+  CHECK_THROWS_WITH_AS(Cone::run(fresh, none, log), doctest::Contains("checkpoint.bin does not exist"), io::ParameterError);
+  CHECK(!std::filesystem::exists(none.output_dir));
+  none.frame_every = 0.05;
+  CHECK_THROWS_WITH_AS(Cone::build<Config>(none), doctest::Contains("frame_every = 0 when resuming"), io::ParameterError);
+}

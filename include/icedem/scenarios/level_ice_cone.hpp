@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -74,6 +75,12 @@ struct LevelIceCone {
     double sample_every = 1e-3;       ///< load sampling interval, s
     double frame_every = 0.1;         ///< VTK frame interval, s; 0 = no frames
     std::string output_dir = "out/cone";
+    // Long runs in parts: a checkpoint (output_dir/checkpoint.bin) at sample times; a run that
+    // reaches wall_limit saves one and stops; resume = 1 continues from it bit for bit (the
+    // records up to it are kept), and t_end may be raised to run on.
+    double checkpoint_every = 0.0;    ///< simulated s between checkpoints; 0 = only at wall_limit
+    double wall_limit = 0.0;          ///< wall s after which the run saves a checkpoint and stops; 0 = none
+    int resume = 0;                   ///< 1 = continue from output_dir/checkpoint.bin
     // design-code inputs: macro properties of the DEM ice (from the virtual laboratory)
     // What the calibration achieved with the bonds above (bending E on the nominal section).
     double flexural_strength = 49.24e3;  ///< sigma_f for ISO 19906 and Ralston, Pa
@@ -110,6 +117,9 @@ struct LevelIceCone {
       v("sample_every", sample_every, "s", io::above(0.0), "load sampling interval");
       v("frame_every", frame_every, "s", io::at_least(0.0), "VTK frame interval (0 = none)");
       v("output_dir", output_dir, "", "output folder");
+      v("checkpoint_every", checkpoint_every, "s", io::at_least(0.0), "simulated time between checkpoints (0 = only at wall_limit)");
+      v("wall_limit", wall_limit, "s", io::at_least(0.0), "wall time after which the run saves a checkpoint and stops (0 = none)");
+      v("resume", resume, "-", io::at_least(0).upto(1), "1 = continue from output_dir/checkpoint.bin");
       v("flexural_strength", flexural_strength, "Pa", io::above(0.0), "sigma_f for the design codes");
       v("youngs_modulus", youngs_modulus, "Pa", io::above(0.0), "ice E for the design codes");
       v("rubble_height", rubble_height, "m", io::at_least(0.0), "ISO 19906 rubble height");
@@ -134,6 +144,9 @@ struct LevelIceCone {
     if (travel <= p.gap)
       fail("the ice sheet does not reach the structure: its drift by t_end, drift_speed x (t_end - ramp_time / 2) = " +
            std::to_string(travel) + " m, is not above gap = " + std::to_string(p.gap) + " m");
+    if (p.resume && p.frame_every > 0)
+      fail("resume = 1 with frame_every = " + std::to_string(p.frame_every) +
+           " s: a resumed run does not continue the VTK frame series; allowed: frame_every = 0 when resuming");
     if (p.sheet_length < 8 * p.radius)
       fail("sheet_length = " + std::to_string(p.sheet_length) + " m must be at least 8 radii");
     // The two driven rear rows (4 radii) are rigid: they must not reach the cone face.
@@ -261,14 +274,42 @@ struct LevelIceCone {
     double break_distance_p75 = std::numeric_limits<double>::quiet_NaN();
     double iso = 0, ralston = 0;  ///< horizontal design loads, N
     std::size_t broken = 0, bonds = 0;
-    double wall_s = 0;
+    double wall_s = 0;       ///< wall time of this run's steps (since the resume, when resumed), s
+    double simulated_s = 0;  ///< simulated time those steps covered, s
+    double stopped_at = 0;   ///< > 0: stopped by wall_limit at this time, a checkpoint saved
   };
+
+  /// The rows of a results CSV with time (first column) up to t: what a checkpoint at t saw.
+  static std::vector<std::vector<double>> read_rows_until(const std::filesystem::path& file, double t) {
+    std::vector<std::vector<double>> rows;
+    if (!std::filesystem::exists(file)) return rows;
+    const io::CsvTable table = io::read_csv(file);
+    const std::size_t n = table.columns.empty() ? 0 : table.columns[0].size();
+    for (std::size_t r = 0; r < n && table.columns[0][r] <= t; ++r) {
+      std::vector<double> row;
+      for (const auto& c : table.columns) row.push_back(c[r]);
+      rows.push_back(std::move(row));
+    }
+    return rows;
+  }
 
   /// Runs to t_end writing loads.csv, breaks.csv, VTK frames and plots into output_dir.
   template <class Sim>
   static Summary run(Sim& sim, const Params& p, std::ostream& log = std::cout) {
     namespace fs = std::filesystem;
     const fs::path dir = p.output_dir;
+    const fs::path checkpoint = dir / "checkpoint.bin";
+    // A resumed run restores the simulation and reads back the records up to the checkpoint
+    // before it writes anything: a wrong checkpoint leaves the folder as it was.
+    std::vector<std::vector<double>> kept_loads, kept_breaks;
+    if (p.resume) {
+      if (!fs::exists(checkpoint))
+        throw io::ParameterError("resume = 1: " + checkpoint.string() +
+                                 " does not exist (a run with wall_limit or checkpoint_every writes it)");
+      sim.restore_checkpoint(checkpoint);
+      kept_loads = read_rows_until(dir / "loads.csv", double(sim.time()));
+      kept_breaks = read_rows_until(dir / "breaks.csv", double(sim.time()));
+    }
     fs::create_directories(dir);
     {
       std::ofstream cfg(dir / "params.cfg");
@@ -277,20 +318,38 @@ struct LevelIceCone {
     log << "level ice on a cone: " << sim.size() << " spheres (" << hcp_layers(p.thickness, p.radius)
         << " HCP layers), " << sim.bond_count() << " bonds, dt = " << sim.dt() << " s (critical " << sim.critical_time_step()
         << " s, " << sim.time_step_limit() << ")\n";
+    if (p.resume) log << "resumed from " << checkpoint.string() << " at t = " << sim.time() << " s (step " << sim.step_count() << ")\n";
     io::CsvWriter loads(dir / "loads.csv", {"t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "broken_bonds", "kinetic_energy"});
     io::CsvWriter breaks(dir / "breaks.csv", {"t", "x", "y", "z", "mode", "i", "j"});
-    io::FrameWriter frames(dir / "vtk");
+    std::vector<double> t_series, fx_series;
+    std::vector<std::pair<double, double>> tensile;  // (time, distance from the waterline circle) of tension breaks
+    auto record_break = [&](const std::vector<double>& row) {
+      breaks.row(row);
+      if (row[4] == double(int(bonds::BreakMode::tension))) tensile.emplace_back(row[0], std::hypot(row[1], row[2]) - p.diameter / 2);
+    };
+    auto record_load = [&](const std::vector<double>& row) {
+      loads.row(row);
+      t_series.push_back(row[0]);
+      // The ice pushes the cone in -x (the drift direction): report the load as positive.
+      fx_series.push_back(-row[1]);
+    };
+    for (const auto& row : kept_loads) record_load(row);
+    for (const auto& row : kept_breaks) record_break(row);
+    std::unique_ptr<io::FrameWriter> frames;
+    if (p.frame_every > 0) frames = std::make_unique<io::FrameWriter>(dir / "vtk");
     io::ProgressReporter progress(log, p.t_end);
     const auto sample_steps = std::max<std::uint64_t>(1, std::llround(p.sample_every / double(sim.dt())));
     const auto frame_steps = p.frame_every > 0 ? std::max<std::uint64_t>(1, std::llround(p.frame_every / double(sim.dt()))) : 0;
+    const auto checkpoint_steps =
+        p.checkpoint_every > 0 ? std::max<std::uint64_t>(1, std::llround(p.checkpoint_every / double(sim.dt()))) : 0;
     const auto total = static_cast<std::uint64_t>(std::ceil(p.t_end / double(sim.dt())));
-    std::vector<double> t_series, fx_series;
-    std::vector<std::pair<double, double>> tensile;  // (time, distance from the waterline circle) of tension breaks
-    std::uint64_t last_break_scan = 0;
+    const std::uint64_t first_step = sim.step_count();
+    std::uint64_t last_break_scan = sim.step_count();
+    bool stopped = false;
     const auto t0 = std::chrono::steady_clock::now();
-    if (frame_steps) frames.write(sim);
-    progress.update(0.0, 0);
-    for (std::uint64_t k = 1; k <= total; ++k) {
+    if (frame_steps) frames->write(sim);
+    progress.update(double(sim.time()), sim.step_count());
+    for (std::uint64_t k = first_step + 1; k <= total; ++k) {
       if (p.ramp_time > 0 && double(sim.time()) < p.ramp_time) {
         // The driven rear rows and the current follow the ramp; the ice between is pushed.
         const double v = drift_speed_at(p, double(sim.time()) + double(sim.dt()));
@@ -301,23 +360,30 @@ struct LevelIceCone {
       if (k % sample_steps == 0) {
         const auto load = sim.wall_load(0);
         const auto e = sim.energies();
-        for (const auto& b : sim.breaks_since(last_break_scan + 1)) {
-          breaks.row({double(b.time), double(b.point.x), double(b.point.y), double(b.point.z), double(int(b.mode)),
-                      double(b.i), double(b.j)});
-          if (b.mode == bonds::BreakMode::tension)
-            tensile.emplace_back(double(b.time), std::hypot(double(b.point.x), double(b.point.y)) - p.diameter / 2);
-        }
+        for (const auto& b : sim.breaks_since(last_break_scan + 1))
+          record_break({double(b.time), double(b.point.x), double(b.point.y), double(b.point.z), double(int(b.mode)),
+                        double(b.i), double(b.j)});
         last_break_scan = sim.step_count();
         // Ice load on the structure, N and N m about the cone axis at the waterline.
-        loads.row({double(sim.time()), double(load.force.x), double(load.force.y), double(load.force.z),
-                   double(load.moment.x), double(load.moment.y), double(load.moment.z), double(sim.broken_bond_count()),
-                   double(e.kinetic_translation + e.kinetic_rotation)});
-        t_series.push_back(double(sim.time()));
-        // The ice pushes the cone in -x (the drift direction): report the load as positive.
-        fx_series.push_back(-double(load.force.x));
+        record_load({double(sim.time()), double(load.force.x), double(load.force.y), double(load.force.z),
+                     double(load.moment.x), double(load.moment.y), double(load.moment.z), double(sim.broken_bond_count()),
+                     double(e.kinetic_translation + e.kinetic_rotation)});
         progress.update(double(sim.time()), sim.step_count());
+        // Checkpoints fall on sample steps, so that the records end exactly where they do.
+        const bool out_of_time =
+            p.wall_limit > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= p.wall_limit;
+        const bool due = checkpoint_steps && (k / checkpoint_steps != (k - sample_steps) / checkpoint_steps);
+        if (out_of_time || due || (k + sample_steps > total && (checkpoint_steps || p.wall_limit > 0))) {
+          loads.flush();
+          breaks.flush();
+          sim.save_checkpoint(checkpoint);
+        }
+        if (out_of_time && k < total) {
+          stopped = true;
+          break;
+        }
       }
-      if (frame_steps && k % frame_steps == 0) frames.write(sim);
+      if (frame_steps && k % frame_steps == 0) frames->write(sim);
     }
     progress.finish();
     loads.flush();
@@ -325,6 +391,8 @@ struct LevelIceCone {
 
     Summary out;
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.simulated_s = double(sim.time()) - double(first_step) * double(sim.dt());
+    out.stopped_at = stopped ? double(sim.time()) : 0.0;
     out.broken = sim.broken_bond_count();
     out.bonds = sim.bond_count();
     // Steady window: from first contact (or the end of the ramp, if later) plus a quarter of the
@@ -373,22 +441,26 @@ struct LevelIceCone {
   /// (bonds broke, the mean horizontal load is positive).
   static int print_summary(std::ostream& os, const Summary& s, const Params& p) {
     const double k = s.breaking_length / p.thickness;
-    char buf[1024];
+    const std::string stopped =
+        s.stopped_at > 0 ? "stopped by wall_limit at t = " + std::to_string(s.stopped_at) + " s of t_end = " +
+                               std::to_string(p.t_end) + " s; checkpoint saved, resume=1 continues\n"
+                         : std::string();
+    char buf[1536];
     std::snprintf(buf, sizeof buf,
                   "horizontal ice load (t >= %.3f s): mean %.4g N, std %.4g N, max %.4g N, mean of peaks %.4g N (%zu peaks)\n"
                   "ISO 19906 (Croasdale): %.4g N   Ralston: %.4g N   (sigma_f = %.3g Pa, E = %.3g Pa, hr = %.3g m)\n"
                   "dominant frequency %.3f Hz; breaking length v/f = %.3f m = %.2f h (design range K = 4-7: %.3f-%.3f Hz)\n"
                   "tensile bond breaks in that window: %zu, distance from the waterline circle: median %.3f m = %.2f h "
                   "(quartiles %.3f-%.3f m)\n"
-                  "broken bonds %zu of %zu; wall time %.1f s for %.3f s simulated (%.1f s per simulated s)\n",
+                  "broken bonds %zu of %zu; wall time %.1f s for %.3f s simulated (%.1f s per simulated s)\n%s",
                   s.steady_from, s.fx.mean, s.fx.std_dev, s.fx.max, s.fx.peak_mean, s.fx.peak_count, s.iso, s.ralston,
                   p.flexural_strength, p.youngs_modulus, p.rubble_height, s.dominant_frequency, s.breaking_length, k,
                   analysis::breaking_frequency(p.drift_speed, p.thickness, 7.0),
                   analysis::breaking_frequency(p.drift_speed, p.thickness, 4.0), s.tensile_breaks, s.break_distance_median,
                   s.break_distance_median / p.thickness, s.break_distance_p25, s.break_distance_p75, s.broken, s.bonds,
-                  s.wall_s, p.t_end,
-                  s.wall_s / p.t_end);
+                  s.wall_s, s.simulated_s, s.simulated_s > 0 ? s.wall_s / s.simulated_s : 0.0, stopped.c_str());
     os << buf;
+    if (s.stopped_at > 0) return 0;  // a part of a longer run: judged when it is complete
     return (s.broken > 0 && s.fx.mean > 0) ? 0 : 1;
   }
 };
