@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The full-scale cone (bench/cases/cone_jz20_fullscale.cfg) in parts of at most one device call
+# each: `start` builds (register caps 3 and 1 side by side), runs the CUDA tests and the
+# bonded-slab benchmark for both caps, then the cone until the call's time is nearly spent,
+# saving a checkpoint in out/fullscale (kept on the machine while it stays warm); `resume`
+# continues from it. Both pack the records (no checkpoint, no frames) into $OUT.
+#   usage: tools/gpu-fullscale.sh start|resume [t_end] [call_seconds]
+set -uo pipefail
+cd "$(dirname "$0")/.."
+phase=${1:-start}
+t_end=${2:-16}
+budget=${3:-585}
+t0=$(date +%s)
+out=${OUT:-out/gpu}
+run=out/fullscale
+mkdir -p "$out"
+log() { echo "== $*" | tee -a "$out/fullscale.log"; }
+nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | tee -a "$out/fullscale.log"
+git rev-parse --short HEAD 2>/dev/null | sed 's/^/commit /' | tee -a "$out/fullscale.log"
+if [ "$phase" = start ]; then
+  for b in 3 1; do
+    (
+      targets="bonded_slab_cuda"
+      [ $b = 3 ] && targets="$targets level_ice_cone_cuda icedem_cuda_tests"
+      cmake -S . -B build-gpu-b$b -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90 -DICEDEM_BUILD_TESTS=ON \
+        -DICEDEM_BUILD_EXAMPLES=ON -DCMAKE_CUDA_FLAGS="-DICEDEM_CUDA_PASS_BLOCKS=$b" > "$out/configure-b$b.log" 2>&1
+      cmake --build build-gpu-b$b -j 8 --target $targets > "$out/build-b$b.log" 2>&1 || tail -30 "$out/build-b$b.log"
+    ) &
+  done
+  wait
+  log "build $(( $(date +%s) - t0 )) s"
+  build-gpu-b3/tests/cuda/icedem_cuda_tests --duration=true > "$out/cuda-tests.log" 2>&1
+  log "icedem_cuda_tests rc $?: $(grep -E '^\[doctest\] (test cases|assertions)' "$out/cuda-tests.log" | tr '\n' ' ')"
+  for b in 3 1; do
+    log "bonded slab, register cap blocks=$b"
+    timeout 60 build-gpu-b$b/bench/bonded_slab_cuda 100000 2000 2>&1 | tee -a "$out/fullscale.log" | tail -6
+  done
+  rm -rf "$run"
+  extra=""
+else
+  [ -x build-gpu-b3/examples/level_ice_cone_cuda ] && [ -f "$run/checkpoint.bin" ] || { log "nothing to resume (a fresh machine)"; exit 3; }
+  extra="resume=1"
+fi
+# Leave ~45 s for the set-up of the sheet (host side) and ~15 s for packing.
+limit=$(( budget - ($(date +%s) - t0) - 60 ))
+log "cone $phase: t_end $t_end, wall_limit $limit s"
+build-gpu-b3/examples/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=$t_end checkpoint_every=1 \
+  wall_limit=$limit output_dir=$run $extra > "$out/cone-$phase.log" 2>&1
+log "cone rc $?"
+grep -E "spheres|resumed|^done|horizontal|ISO|dominant|tensile|broken|stopped" "$out/cone-$phase.log" | tee -a "$out/fullscale.log"
+tar -czf "$out/fullscale-$phase.tar.gz" --exclude=checkpoint.bin --exclude=checkpoint.bin.tmp --exclude=vtk -C out fullscale
+ls -la "$out" "$run"
