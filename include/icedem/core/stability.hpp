@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -17,6 +18,22 @@ namespace icedem::detail {
 template <class U, class T>
 math::Vec3<U> vec_cast(const math::Vec3<T>& a) {
   return {U(a.x), U(a.y), U(a.z)};
+}
+
+/// Calls f(begin, end) on consecutive index ranges covering [0, n), on up to all host cores
+/// (a set-up pass on the host, also where the step runs on a GPU). Each range writes only its
+/// own outputs, so results do not depend on the thread count.
+template <class F>
+void host_parallel_ranges(std::size_t n, const F& f) {
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t parts = std::min(cores, std::max<std::size_t>(1, n / 16384));
+  if (parts <= 1) {
+    f(std::size_t{0}, n);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (std::size_t p = 0; p < parts; ++p) pool.emplace_back([&, p] { f(n * p / parts, n * (p + 1) / parts); });
+  for (auto& t : pool) t.join();
 }
 
 /// Largest eigenvalue lambda_max (1/s^2) of M^-1 K for the bonds' linear stiffness K about the
@@ -51,6 +68,7 @@ double bonded_max_eigenvalue(const typename BondLaw::Params& params, const std::
   const BondLaw law{};
 
   std::vector<V> u(n), th(n), fu(n), ft(n);
+  std::vector<V> bond_force(bonds.size()), bond_moment(bonds.size()), bond_point(bonds.size());
   auto free_t = [&](std::size_t k) { return !(flags[k] & 1u); };
   auto free_r = [&](std::size_t k) { return !(flags[k] & 2u); };
   // Start: a fixed pseudo-random vector (splitmix64), so the result is reproducible.
@@ -89,15 +107,25 @@ double bonded_max_eigenvalue(const typename BondLaw::Params& params, const std::
     // that the law's geometric terms would bend, far above round-off in the length change. The
     // bond is evaluated in coordinates centred on x_i, so the scale of the domain costs no digits.
     const double eps = std::sqrt(double(std::numeric_limits<T>::epsilon())) * r_min / (umax * s);
-    for (const auto& [i, j] : bonds) {
-      const math::Vec3<T> dij = x[j] - x[i];
-      typename BondLaw::State st = BondLaw::create(elastic, math::Vec3<T>{}, dij, radius[i], radius[j]);
-      const bonds::BondKinematics<T> kin{vec_cast<T>(u[i] * eps), dij + vec_cast<T>(u[j] * eps),
-                                         vec_cast<T>(u[i]), vec_cast<T>(u[j]), vec_cast<T>(th[i]),
-                                         vec_cast<T>(th[j]), radius[i], radius[j]};
-      const bonds::BondLoad<T> load = law.update(elastic, kin, st, T(eps));
-      const V f = vec_cast<double>(load.force) / eps, m = vec_cast<double>(load.moment) / eps;
-      const V ci = vec_cast<double>(load.point), cj = ci - vec_cast<double>(dij);  // arms from i and j
+    // The bond loads are independent: evaluated in parallel, summed below in bond order.
+    host_parallel_ranges(bonds.size(), [&](std::size_t b0, std::size_t b1) {
+      for (std::size_t b = b0; b < b1; ++b) {
+        const auto [i, j] = bonds[b];
+        const math::Vec3<T> dij = x[j] - x[i];
+        typename BondLaw::State st = BondLaw::create(elastic, math::Vec3<T>{}, dij, radius[i], radius[j]);
+        const bonds::BondKinematics<T> kin{vec_cast<T>(u[i] * eps), dij + vec_cast<T>(u[j] * eps),
+                                           vec_cast<T>(u[i]), vec_cast<T>(u[j]), vec_cast<T>(th[i]),
+                                           vec_cast<T>(th[j]), radius[i], radius[j]};
+        const bonds::BondLoad<T> load = law.update(elastic, kin, st, T(eps));
+        bond_force[b] = vec_cast<double>(load.force) / eps;
+        bond_moment[b] = vec_cast<double>(load.moment) / eps;
+        bond_point[b] = vec_cast<double>(load.point);
+      }
+    });
+    for (std::size_t b = 0; b < bonds.size(); ++b) {
+      const auto [i, j] = bonds[b];
+      const V f = bond_force[b], m = bond_moment[b];
+      const V ci = bond_point[b], cj = ci - vec_cast<double>(x[j] - x[i]);  // arms from i and j
       // K u = minus the restoring load, on i and on j (BondPass's arms and signs).
       fu[i] -= f;
       ft[i] -= math::cross(ci, f) + m;
