@@ -12,7 +12,10 @@ namespace icedem::detail {
 
 /// Elements summed sequentially by one thread. The tree shape depends only on n, never on the
 /// backend or its thread count, so a sum on Omp equals Serial bit for bit (DESIGN.md sec. 5).
-inline constexpr Index reduce_chunk = 256;
+/// Small, because each level's time on a GPU is one thread's chain of dependent loads: chunks
+/// of 256 took 0.54 ms for 183,310 elements (716 threads; ncu, H200), chunks of 16 give 16x the
+/// threads and a 16x shorter chain for one more level or two.
+inline constexpr Index reduce_chunk = 16;
 
 template <class Value, class Source, class Op>
 struct ChunkReduce {
