@@ -64,6 +64,7 @@ for spec in "$@"; do
     *) echo "unknown job $job" ;;
   esac
   log "$job: rc $? in $(( $(date +%s) - s )) s"
+  # Packed after every job: a call cut off at its limit still brings back what finished.
+  tar -czf "$out/results.tar.gz" -C "$out" runs --exclude='*.vtu' --exclude='*.vtp' 2>/dev/null
 done
-tar -czf "$out/results.tar.gz" -C "$out" runs --exclude='*.vtu' --exclude='*.vtp' 2>/dev/null
 ls -la "$out"
