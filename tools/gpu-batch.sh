@@ -14,7 +14,9 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${OUT:-out/gpu}
-mkdir -p "$out/runs"
+# Run folders stay outside $OUT (only 8 files come back from a device call): one tarball of them does.
+runs=out/gpu-runs
+mkdir -p "$out" "$runs"
 build=build-gpu
 log() { echo "== $*" | tee -a "$out/batch.log"; }
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | tee -a "$out/batch.log"
@@ -30,7 +32,7 @@ fi
 log "build $(( $(date +%s) - t0 )) s: $targets"
 ex=$build/examples
 cone_t=${CONE_T:-0.3}
-runs=$out/runs
+
 for spec in "$@"; do
   job=${spec%%:*}
   limit=${spec#*:}; [ "$limit" = "$spec" ] && limit=600
@@ -65,6 +67,6 @@ for spec in "$@"; do
   esac
   log "$job: rc $? in $(( $(date +%s) - s )) s"
   # Packed after every job: a call cut off at its limit still brings back what finished.
-  tar -czf "$out/results.tar.gz" -C "$out" runs --exclude='*.vtu' --exclude='*.vtp' 2>/dev/null
+  tar -czf "$out/results.tar.gz" -C out gpu-runs --exclude='*.vtu' --exclude='*.vtp' 2>/dev/null
 done
 ls -la "$out"
