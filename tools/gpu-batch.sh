@@ -31,7 +31,7 @@ if [ -z "${TARGETS:-}" ] && [ -f examples/cone_parameter_study/main_cuda.cu ]; t
 fi
 log "build $(( $(date +%s) - t0 )) s: $targets"
 ex=$build/examples
-cone_t=${CONE_T:-0.3}
+cone_t=${CONE_T:-0.6}  # with the 0.5 s ramp from 5 mm, contact at 0.1 s
 
 for spec in "$@"; do
   job=${spec%%:*}
@@ -53,8 +53,8 @@ for spec in "$@"; do
              timeout "$limit" $ex/cone_parameter_study_cuda --config=bench/cases/cone_study.cfg thicknesses=0.2 \
                  output_dir=$runs/cone_study_h0.2 ;;
     cone-study) timeout "$limit" $ex/cone_parameter_study_cuda --config=bench/cases/cone_study.cfg output_dir=$runs/cone_study ;;
-    profile) timeout "$limit" ncu --launch-skip 300 --launch-count 24 --section SpeedOfLight --section LaunchStats \
-                 --section Occupancy $ex/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=0.11 \
+    profile) timeout "$limit" ncu --launch-skip 400 --launch-count 28 --section SpeedOfLight --section LaunchStats \
+                 --section Occupancy $ex/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=0.3 ramp_time=0.2 \
                  sample_every=0.01 output_dir=$runs/profile > "$out/ncu.txt" 2>&1
              grep -E "^  [A-Za-z_].*\(|Duration|DRAM Throughput|Memory Throughput|Registers Per|Achieved Occupancy" "$out/ncu.txt" | head -150 ;;
     study-compression) timeout "$limit" $ex/size_effect_study_cuda compression_d_over_l=0.25,0.2,0.1666666667,0.125,0.1 \
