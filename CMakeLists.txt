@@ -17,7 +17,7 @@ add_library(icedem::icedem ALIAS icedem)
 target_compile_features(icedem INTERFACE cxx_std_20)
 target_include_directories(icedem INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:include>)
-target_link_libraries(icedem INTERFACE Eigen3::Eigen Boost::headers icedem_thrust)
+target_link_libraries(icedem INTERFACE Eigen3::Eigen Boost::headers Threads::Threads icedem_thrust)
 
 # Backend add-ons: the core carries none.
 if(ICEDEM_HAVE_OPENMP)

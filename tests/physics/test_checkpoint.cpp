@@ -117,6 +117,11 @@ TEST_CASE("checkpoint: another model, a truncated file or a foreign file is refu
   CHECK_THROWS_WITH(other.restore_checkpoint(file), doctest::Contains("another model"));
   CHECK(other.step_count() == 0);
   CHECK(other.state().x == before.x);
+  // Same spheres and bonds, weaker bonds: another model too.
+  auto weak_p = p;
+  weak_p.tensile_strength *= 0.5;
+  auto weak = Cone::build<Config>(weak_p);
+  CHECK_THROWS_WITH(weak.restore_checkpoint(file), doctest::Contains("another model"));
 
   // Cut the file in half: the reader names what it missed, and the simulation keeps its state.
   const auto half = temp("icedem_checkpoint_half.bin");

@@ -105,9 +105,24 @@ TEST_CASE("cone scenario: a run stopped by wall_limit and resumed writes the rec
   p.t_end = 0.1;
   p.checkpoint_every = 0.02;
   {
+    // A run killed between two flushes can leave half a row behind: it is dropped.
+    std::ofstream(std::filesystem::path(p.output_dir) / "loads.csv", std::ios::app) << "0.0421,-12.5,3";
+    // What the simulation's fingerprint cannot see, the scenario's parameters must match.
+    auto faster = p;
+    faster.drift_speed = 0.6;
+    auto sim = Cone::build<Config>(faster);
+    CHECK_THROWS_WITH_AS(Cone::run(sim, faster, log), doctest::Contains("drift_speed (0.5 -> 0.6)"), io::ParameterError);
+  }
+  {
     auto sim = Cone::build<Config>(p);
     const auto s = Cone::run(sim, p, log);
     CHECK(s.stopped_at == 0);
+  }
+  {
+    auto short_p = p;
+    short_p.t_end = 0.05;  // before the checkpoint at 0.1 s
+    auto sim = Cone::build<Config>(short_p);
+    CHECK_THROWS_WITH_AS(Cone::run(sim, short_p, log), doctest::Contains("the checkpoint is at t ="), io::ParameterError);
   }
   p.t_end = whole_p.t_end;
   p.checkpoint_every = 0;

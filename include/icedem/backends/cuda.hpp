@@ -54,6 +54,7 @@ struct Cuda {
   template <class F>
   static void for_each(std::size_t n, const F& f) {
     if (n == 0) return;
+    if (n > 0xffffffffu) throw std::length_error("Cuda::for_each: " + std::to_string(n) + " indices exceed the 32-bit index");
     const auto blocks = static_cast<unsigned>((n + cuda_detail::block_threads - 1) / cuda_detail::block_threads);
     cuda_detail::for_each_kernel<cuda_detail::min_blocks<F>()><<<blocks, cuda_detail::block_threads>>>(
         f, static_cast<std::uint32_t>(n));

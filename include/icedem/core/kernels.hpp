@@ -13,7 +13,7 @@
 #include "icedem/shapes/triangle.hpp"
 
 // Blocks of 256 threads per multiprocessor that the CUDA backend asks of the heavy passes
-// (backends/cuda.hpp, __launch_bounds__): it caps their registers at 65536 / (256 blocks).
+// (backends/cuda.hpp, __launch_bounds__): it caps their registers at 65536 / (256 x blocks).
 // Compiled without a cap (1) BondPass took 106 registers and ElementPass 128, 2 blocks = 25 %
 // occupancy, and both ran far below the card's bandwidth (ncu, H200, bench/RESULTS.md).
 #ifndef ICEDEM_CUDA_PASS_BLOCKS
@@ -297,8 +297,9 @@ struct WallPass {
   }
 };
 
-/// Gathers every force on an element in a fixed order (pairs by i, pairs by j, bonds by i,
-/// bonds by j, walls, water, gravity), applies local damping and finishes the step.
+/// Gathers every force on an element in a fixed order (external force and gravity, pairs by i,
+/// pairs by j, bonds by i, bonds by j, wall rows, water), applies local damping and finishes
+/// the step.
 template <class Integrator, class T>
 struct ElementPass {
   static constexpr int cuda_min_blocks = pass_blocks;

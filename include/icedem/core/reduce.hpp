@@ -44,7 +44,7 @@ template <class Backend, class Value, class Source, class Op, class Scratch>
 Value deterministic_reduce(Source source, Index n, Value identity, Op op, Scratch& scratch) {
   if (n == 0) return identity;
   Index chunks = (n + reduce_chunk - 1) / reduce_chunk;
-  // Level sizes shrink by 256; two buffers side by side in one scratch vector.
+  // Level sizes shrink by reduce_chunk; two buffers side by side in one scratch vector.
   const Index second = (chunks + reduce_chunk - 1) / reduce_chunk;
   if (scratch.size() < static_cast<std::size_t>(chunks + second)) scratch.resize(chunks + second);
   Value* a = thrust::raw_pointer_cast(scratch.data());

@@ -552,7 +552,9 @@ class Simulation {
   /// Continues from a checkpoint of save_checkpoint(): call after initialize() on a simulation
   /// built exactly as the one that wrote it (same elements, bonds, walls, materials, settings).
   /// A checkpoint of another model (its fingerprint: element count, radii, masses, flags,
-  /// materials, bond ends, wall triangles and the time step) is refused before any state changes.
+  /// material ids and every pair's law constants, bond ends and bond parameters, wall triangles,
+  /// motions and materials, gravity, damping, water and skin, the time step) is refused before
+  /// any state changes, and so is a file whose lists do not fit together.
   void restore_checkpoint(const std::filesystem::path& path) {
     require_initialized();
     io::ArchiveReader a(path);
@@ -593,6 +595,18 @@ class Simulation {
     auto whist = a.array<History>("wall_history", nq);
     auto wf = a.array<V3>("wall_force", nq), wm = a.array<V3>("wall_moment", nq), wt = a.array<V3>("wall_torque", nq);
 
+    // Lists that index the device arrays must be consistent before they reach a kernel.
+    auto bad = [&](const std::string& what) { throw std::runtime_error(path.string() + " is damaged: " + what); };
+    if (poff.back() != PairIndex(np) || poffj.back() != PairIndex(np)) bad("pair rows do not end at the pair count");
+    if (woff.back() != PairIndex(nq)) bad("wall-contact rows do not end at their count");
+    for (std::int64_t q = 0; q < np; ++q)
+      if (pi[q] >= Index(n) || pj[q] >= Index(n) || pbyj[q] >= PairIndex(np) || (pbond[q] != no_index && pbond[q] >= PairIndex(nb)))
+        bad("pair " + std::to_string(q) + " names an element, pair or bond that does not exist");
+    for (std::int64_t q = 0; q < nq; ++q)
+      if (wtri[q] >= h_tri_.size()) bad("wall contact " + std::to_string(q) + " names a triangle that does not exist");
+    for (std::int64_t k = 0; k < n; ++k)
+      if (poff[k] > poff[k + 1] || poffj[k] > poffj[k + 1] || woff[k] > woff[k + 1]) bad("rows out of order at element " + std::to_string(k));
+
     step_ = step;
     rebuilds_ = rebuilds;
     time_ = time;
@@ -625,8 +639,24 @@ class Simulation {
       mix(&count, sizeof count);
       mix(host.data(), host.size() * sizeof(host[0]));
     };
+    auto mix_value = [&](const auto& v) { mix(&v, sizeof v); };
+    auto mix_v3 = [&](const V3& v) { mix_value(v.x); mix_value(v.y); mix_value(v.z); };
     mix(&n_, sizeof n_);
     mix(&dt_, sizeof dt_);
+    // Settings field by field (Water holds a bool: its padding bytes are not data); the current
+    // is state, changed between steps, and saved as such.
+    mix_value(settings_.skin);
+    mix_v3(settings_.gravity);
+    mix_value(settings_.local_damping);
+    mix_value(settings_.water.enabled);
+    mix_value(settings_.water.level);
+    mix_value(settings_.water.density);
+    mix_value(settings_.water.drag_coefficient);
+    mix_value(settings_.water.moment_coefficient);
+    mix_all(pair_table_);  // every material pair's law constants (PairMaterial: scalars only)
+    if constexpr (BondLaw::enabled) mix_value(bond_params_);  // ParallelBond::Params: scalars only
+    mix_all(wall_motion_);
+    mix_all(wall_material_);
     mix_all(radius_);
     mix_all(mass_);
     mix_all(flags_);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <system_error>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -32,7 +33,15 @@ void host_parallel_ranges(std::size_t n, const F& f) {
     return;
   }
   std::vector<std::thread> pool;
-  for (std::size_t p = 0; p < parts; ++p) pool.emplace_back([&, p] { f(n * p / parts, n * (p + 1) / parts); });
+  pool.reserve(parts - 1);
+  std::size_t started = 1;
+  try {
+    for (; started < parts; ++started) pool.emplace_back([&, started] { f(n * started / parts, n * (started + 1) / parts); });
+  } catch (const std::system_error&) {
+    // No more threads to be had: this thread takes the ranges that found none.
+  }
+  f(std::size_t{0}, n / parts);
+  for (std::size_t p = started; p < parts; ++p) f(n * p / parts, n * (p + 1) / parts);
   for (auto& t : pool) t.join();
 }
 

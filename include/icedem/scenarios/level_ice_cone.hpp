@@ -2,6 +2,7 @@
 // Level ice drifting against an upward-breaking conical platform leg (source paper sec. 3.1).
 #pragma once
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -280,17 +281,50 @@ struct LevelIceCone {
   };
 
   /// The rows of a results CSV with time (first column) up to t: what a checkpoint at t saw.
+  /// Reading stops at the first later row, or at a row cut short by a run killed between two
+  /// flushes (rows up to the checkpoint were flushed before it was written).
   static std::vector<std::vector<double>> read_rows_until(const std::filesystem::path& file, double t) {
     std::vector<std::vector<double>> rows;
-    if (!std::filesystem::exists(file)) return rows;
-    const io::CsvTable table = io::read_csv(file);
-    const std::size_t n = table.columns.empty() ? 0 : table.columns[0].size();
-    for (std::size_t r = 0; r < n && table.columns[0][r] <= t; ++r) {
-      std::vector<double> row;
-      for (const auto& c : table.columns) row.push_back(c[r]);
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return rows;
+    std::string line;
+    std::size_t columns = 0;
+    if (std::getline(in, line)) columns = io::detail::csv_split(line).size();
+    while (std::getline(in, line)) {
+      const auto cells = io::detail::csv_split(line);
+      if (cells.size() != columns) break;
+      std::vector<double> row(columns);
+      bool ok = true;
+      for (std::size_t c = 0; c < columns && ok; ++c) {
+        const auto res = std::from_chars(cells[c].data(), cells[c].data() + cells[c].size(), row[c]);
+        ok = res.ec == std::errc{} && res.ptr == cells[c].data() + cells[c].size() && !cells[c].empty();
+      }
+      if (!ok || row[0] > t) break;
       rows.push_back(std::move(row));
     }
     return rows;
+  }
+
+  /// Keys a resumed run may change: how long and how it runs, not what it simulates.
+  static bool run_control(const std::string& key) {
+    return key == "t_end" || key == "resume" || key == "wall_limit" || key == "checkpoint_every" ||
+           key == "frame_every" || key == "output_dir";
+  }
+  /// A resumed run must simulate what the run that wrote the checkpoint simulated (its
+  /// params.cfg): the simulation's fingerprint cannot see the ramp, the drift speed or the
+  /// sampling, which live in the scenario.
+  static void check_resume_params(const Params& p, const std::filesystem::path& cfg) {
+    if (!std::filesystem::exists(cfg))
+      throw io::ParameterError("resume = 1: " + cfg.string() + " is missing (the run that wrote the checkpoint records its parameters there)");
+    Params old{}, now = p;
+    io::parse_args(old, {"--config=" + cfg.string()});
+    const auto a = io::detail::collect(old), b = io::detail::collect(now);
+    std::string diff;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (!run_control(a[k].key) && a[k].get() != b[k].get()) diff += " " + a[k].key + " (" + a[k].get() + " -> " + b[k].get() + ")";
+    if (!diff.empty())
+      throw io::ParameterError("resume = 1 with other parameters than the run that wrote the checkpoint:" + diff +
+                               "; only t_end, wall_limit, checkpoint_every, frame_every and output_dir may change");
   }
 
   /// Runs to t_end writing loads.csv, breaks.csv, VTK frames and plots into output_dir.
@@ -306,7 +340,12 @@ struct LevelIceCone {
       if (!fs::exists(checkpoint))
         throw io::ParameterError("resume = 1: " + checkpoint.string() +
                                  " does not exist (a run with wall_limit or checkpoint_every writes it)");
+      check_resume_params(p, dir / "params.cfg");
       sim.restore_checkpoint(checkpoint);
+      if (!(double(sim.time()) < p.t_end))
+        throw io::ParameterError("resume = 1 with t_end = " + std::to_string(p.t_end) + " s: the checkpoint is at t = " +
+                                 std::to_string(double(sim.time())) + " s; allowed range (" +
+                                 std::to_string(double(sim.time())) + ", inf) s");
       kept_loads = read_rows_until(dir / "loads.csv", double(sim.time()));
       kept_breaks = read_rows_until(dir / "breaks.csv", double(sim.time()));
     }
