@@ -2,9 +2,6 @@
 // Deterministic reductions: the same summation order on every backend and thread count.
 #pragma once
 
-#include <thrust/for_each.h>
-#include <thrust/iterator/counting_iterator.h>
-
 #include "icedem/core/macros.hpp"
 #include "icedem/core/types.hpp"
 
@@ -49,12 +46,10 @@ Value deterministic_reduce(Source source, Index n, Value identity, Op op, Scratc
   if (scratch.size() < static_cast<std::size_t>(chunks + second)) scratch.resize(chunks + second);
   Value* a = thrust::raw_pointer_cast(scratch.data());
   Value* b = a + chunks;
-  thrust::for_each_n(Backend::policy(), thrust::counting_iterator<Index>(0), chunks,
-                     ChunkReduce<Value, Source, Op>{source, a, n, identity, op});
+  Backend::for_each(chunks, ChunkReduce<Value, Source, Op>{source, a, n, identity, op});
   while (chunks > 1) {
     const Index next = (chunks + reduce_chunk - 1) / reduce_chunk;
-    thrust::for_each_n(Backend::policy(), thrust::counting_iterator<Index>(0), next,
-                       ChunkReduce<Value, ReadPartial<Value>, Op>{ReadPartial<Value>{a}, b, chunks, identity, op});
+    Backend::for_each(next, ChunkReduce<Value, ReadPartial<Value>, Op>{ReadPartial<Value>{a}, b, chunks, identity, op});
     Value* t = a;
     a = b;
     b = t;

@@ -157,6 +157,13 @@ inline std::vector<std::string_view> csv_split(std::string_view line) {
   return cells;
 }
 
+/// The number in a CSV cell (shortest round-trip text, a leading '+' allowed); false if it is none.
+inline bool csv_number(std::string_view cell, double& v) {
+  if (cell.size() > 1 && cell.front() == '+') cell.remove_prefix(1);
+  const auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  return !cell.empty() && res.ec == std::errc{} && res.ptr == cell.data() + cell.size();
+}
+
 }  // namespace detail
 
 /// Reads a numeric CSV file with one header row (as CsvWriter writes; blank lines and lines starting
@@ -185,11 +192,8 @@ inline std::vector<std::string_view> csv_split(std::string_view line) {
       throw std::runtime_error("read_csv " + where + ": " + std::to_string(cells.size()) + " cells, header has " +
                                std::to_string(table.header.size()));
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      std::string_view cell = cells[c];
-      if (cell.size() > 1 && cell.front() == '+') cell.remove_prefix(1);
       double v = 0.0;
-      const auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-      if (res.ec != std::errc{} || res.ptr != cell.data() + cell.size() || cell.empty())
+      if (!detail::csv_number(cells[c], v))
         throw std::runtime_error("read_csv " + where + ": \"" + std::string(cells[c]) + "\" in column " +
                                  table.header[c] + " is not a number");
       table.columns[c].push_back(v);
@@ -197,6 +201,27 @@ inline std::vector<std::string_view> csv_split(std::string_view line) {
   }
   if (!have_header) throw std::runtime_error("read_csv: " + path.string() + " has no header row");
   return table;
+}
+
+/// The rows of a results CSV (as CsvWriter writes it) whose first column is at most t, as a
+/// checkpoint at time t saw them: reading stops at the first later row, or at a row that a run
+/// killed between two flushes left cut short. A missing file gives no rows.
+[[nodiscard]] inline std::vector<std::vector<double>> read_csv_rows_until(const std::filesystem::path& path, double t) {
+  std::vector<std::vector<double>> rows;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!in || !std::getline(in, line)) return rows;
+  const std::size_t columns = detail::csv_split(detail::csv_trim(line)).size();
+  while (std::getline(in, line)) {
+    const auto cells = detail::csv_split(detail::csv_trim(line));
+    if (cells.size() != columns) break;
+    std::vector<double> row(columns);
+    for (std::size_t c = 0; c < columns; ++c)
+      if (!detail::csv_number(cells[c], row[c])) return rows;
+    if (row[0] > t) break;
+    rows.push_back(std::move(row));
+  }
+  return rows;
 }
 
 /// A results table of text cells (names, notes and numbers side by side), as the studies write

@@ -4,7 +4,6 @@
 
 #include <thrust/binary_search.h>
 #include <thrust/copy.h>
-#include <thrust/for_each.h>
 #include <thrust/iterator/counting_iterator.h>
 #include <thrust/scan.h>
 #include <thrust/sequence.h>
@@ -110,9 +109,8 @@ struct CellIndex {
     const Index n = static_cast<Index>(x.size());
     keys.resize(n);
     sorted.resize(n);
-    thrust::for_each_n(Backend::policy(), thrust::counting_iterator<Index>(0), n,
-                       detail::CellKeys<T>{thrust::raw_pointer_cast(x.data()), g, thrust::raw_pointer_cast(keys.data()),
-                                           thrust::raw_pointer_cast(sorted.data())});
+    Backend::for_each(n, detail::CellKeys<T>{thrust::raw_pointer_cast(x.data()), g, thrust::raw_pointer_cast(keys.data()),
+                                             thrust::raw_pointer_cast(sorted.data())});
     // Stable, so that equal keys keep index order on every backend (determinism).
     thrust::stable_sort_by_key(Backend::policy(), keys.begin(), keys.end(), sorted.begin());
     const std::size_t nc = g.cells();
@@ -162,16 +160,14 @@ void build_pairs(const CellIndex<Backend, T>& cells, const typename Backend::tem
   const Index n = static_cast<Index>(x.size());
   const auto scan = cells.scanner(x, radius, skin);
   rows.offset.resize(static_cast<std::size_t>(n) + 1);
-  thrust::for_each_n(Backend::policy(), thrust::counting_iterator<Index>(0), n,
-                     detail::CountPairs<T>{scan, thrust::raw_pointer_cast(rows.offset.data())});
+  Backend::for_each(n, detail::CountPairs<T>{scan, thrust::raw_pointer_cast(rows.offset.data())});
   rows.offset[n] = 0;
   thrust::exclusive_scan(Backend::policy(), rows.offset.begin(), rows.offset.end(), rows.offset.begin());
   const PairIndex total = rows.offset[n];
   rows.i.resize(total);
   rows.j.resize(total);
-  thrust::for_each_n(Backend::policy(), thrust::counting_iterator<Index>(0), n,
-                     detail::FillPairs<T>{scan, thrust::raw_pointer_cast(rows.offset.data()),
-                                          thrust::raw_pointer_cast(rows.i.data()), thrust::raw_pointer_cast(rows.j.data())});
+  Backend::for_each(n, detail::FillPairs<T>{scan, thrust::raw_pointer_cast(rows.offset.data()),
+                                            thrust::raw_pointer_cast(rows.i.data()), thrust::raw_pointer_cast(rows.j.data())});
   rows.index_by_j(n);
 }
 

@@ -2,7 +2,6 @@
 // Level ice drifting against an upward-breaking conical platform leg (source paper sec. 3.1).
 #pragma once
 
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -280,31 +279,6 @@ struct LevelIceCone {
     double stopped_at = 0;   ///< > 0: stopped by wall_limit at this time, a checkpoint saved
   };
 
-  /// The rows of a results CSV with time (first column) up to t: what a checkpoint at t saw.
-  /// Reading stops at the first later row, or at a row cut short by a run killed between two
-  /// flushes (rows up to the checkpoint were flushed before it was written).
-  static std::vector<std::vector<double>> read_rows_until(const std::filesystem::path& file, double t) {
-    std::vector<std::vector<double>> rows;
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return rows;
-    std::string line;
-    std::size_t columns = 0;
-    if (std::getline(in, line)) columns = io::detail::csv_split(line).size();
-    while (std::getline(in, line)) {
-      const auto cells = io::detail::csv_split(line);
-      if (cells.size() != columns) break;
-      std::vector<double> row(columns);
-      bool ok = true;
-      for (std::size_t c = 0; c < columns && ok; ++c) {
-        const auto res = std::from_chars(cells[c].data(), cells[c].data() + cells[c].size(), row[c]);
-        ok = res.ec == std::errc{} && res.ptr == cells[c].data() + cells[c].size() && !cells[c].empty();
-      }
-      if (!ok || row[0] > t) break;
-      rows.push_back(std::move(row));
-    }
-    return rows;
-  }
-
   /// Keys a resumed run may change: how long and how it runs, not what it simulates.
   static bool run_control(const std::string& key) {
     return key == "t_end" || key == "resume" || key == "wall_limit" || key == "checkpoint_every" ||
@@ -346,8 +320,8 @@ struct LevelIceCone {
         throw io::ParameterError("resume = 1 with t_end = " + std::to_string(p.t_end) + " s: the checkpoint is at t = " +
                                  std::to_string(double(sim.time())) + " s; allowed range (" +
                                  std::to_string(double(sim.time())) + ", inf) s");
-      kept_loads = read_rows_until(dir / "loads.csv", double(sim.time()));
-      kept_breaks = read_rows_until(dir / "breaks.csv", double(sim.time()));
+      kept_loads = io::read_csv_rows_until(dir / "loads.csv", double(sim.time()));
+      kept_breaks = io::read_csv_rows_until(dir / "breaks.csv", double(sim.time()));
     }
     fs::create_directories(dir);
     {
