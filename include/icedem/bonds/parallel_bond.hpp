@@ -56,47 +56,62 @@ struct ParallelBond {
     return s;
   }
 
+  /// One step of the bond. Written for the GPU: one square root and four divisions per bond
+  /// (they are long instruction sequences in double precision; the textbook form took 17 and 6),
+  /// the failure tests multiplied through by A R > 0 and squared where that removes a root.
   ICEDEM_HD BondLoad<T> update(const Params& p, const BondKinematics<T>& k, State& s, T dt) const {
     if (s.mode != BreakMode::intact) return {};
     const math::Vec3<T> d = k.xj - k.xi;
-    const T len = math::norm(d);
-    const math::Vec3<T> n = d / len;
-    // The bond centre divides the gap in proportion to the radii.
-    const math::Vec3<T> c = k.xi + n * (k.ri + (len - k.ri - k.rj) * k.ri / (k.ri + k.rj));
+    const T len2 = math::norm2(d);
+    const T inv_len = T(1) / std::sqrt(len2);
+    const T len = len2 * inv_len;
+    const math::Vec3<T> n = d * inv_len;
+    // The bond centre divides the gap in proportion to the radii: c - xi = ri + (len - ri - rj)
+    // ri / (ri + rj) along n, which is d ri / (ri + rj).
+    const math::Vec3<T> arm_i = d * (k.ri / (k.ri + k.rj));  // c - xi
+    const math::Vec3<T> arm_j = arm_i - d;                   // c - xj
     // Carry the stored vectors along with the bond frame: the turn of the axis plus the mean
-    // spin about it (objectivity under rigid rotation).
-    const math::Vec3<T> mid = math::normalized_or_zero(s.normal + n);  // mid-step axis: second order
-    const math::Vec3<T> twist = mid * (math::dot(k.wi + k.wj, mid) * T(0.5) * dt);
-    // n_old x n_new is the turn's rotation vector to within O(angle^3).
-    const math::Vec3<T> phi = twist + math::cross(s.normal, n);
+    // spin about the mid-step axis m / |m|, m = n_old + n (second order); n_old x n is the
+    // turn's rotation vector to within O(angle^3).
+    const math::Vec3<T> m = s.normal + n;
+    const T m2 = math::norm2(m);
+    const T spin = m2 > T(0) ? math::dot(k.wi + k.wj, m) * T(0.5) * dt / m2 : T(0);
+    const math::Vec3<T> phi = m * spin + math::cross(s.normal, n);
     s.shear_force = math::tangential(math::rotate_small(s.shear_force, phi), n);
     s.moment = math::rotate_small(s.moment, phi);
     s.normal = n;
 
-    const T r = s.radius, a = area(r), i_b = inertia(r), j_b = polar(r);
-    const T k_n = kn(p, s), k_s = ks(p, s);
+    // kn = E / L0, ks = kn / ratio; A = pi R^2, I = A R^2 / 4, J = A R^2 / 2.
+    const T r = s.radius, r2 = r * r, a = math::pi<T> * r2;
+    const T ks_a = p.modulus * a / (s.length0 * p.stiffness_ratio);  // N/m
+    const T kn_a = ks_a * p.stiffness_ratio;
     // Velocity of j relative to i at the bond centre; zero for a rigid motion.
-    const math::Vec3<T> vrel = (k.vj + math::cross(k.wj, c - k.xj)) - (k.vi + math::cross(k.wi, c - k.xi));
-    s.shear_force += (k_s * a * dt) * math::tangential(vrel, n);
+    const math::Vec3<T> vrel = (k.vj + math::cross(k.wj, arm_j)) - (k.vi + math::cross(k.wi, arm_i));
+    s.shear_force += (ks_a * dt) * math::tangential(vrel, n);
     const math::Vec3<T> dtheta = (k.wj - k.wi) * dt;
     const T dtheta_n = math::dot(dtheta, n);
-    s.moment += (k_s * j_b * dtheta_n) * n + (k_n * i_b) * (dtheta - dtheta_n * n);
+    s.moment += (ks_a * r2 * T(0.5) * dtheta_n) * n + (kn_a * r2 * T(0.25)) * (dtheta - dtheta_n * n);
 
-    const T fn = k_n * a * (len - s.length0);  // > 0 in tension
+    const T fn = kn_a * (len - s.length0);  // > 0 in tension
     const T mn = math::dot(s.moment, n);
     const math::Vec3<T> ms = s.moment - mn * n;
-    const T sigma = fn / a + math::norm(ms) * r / i_b;
-    const T tau = math::norm(s.shear_force) / a + std::abs(mn) * r / j_b;
-    const bool tension = sigma >= p.tensile_strength, shear = tau >= p.shear_strength;
+    // sigma = Fn/A + |Ms| R/I >= st  <=>  4 |Ms| >= (st A - Fn) R;
+    // tau = |Fs|/A + |Mn| R/J >= ss  <=>  |Fs| R >= ss A R - 2 |Mn|.
+    const T q_t = (p.tensile_strength * a - fn) * r;
+    const T q_s = (p.shear_strength * a * r - T(2) * std::abs(mn));
+    const bool tension = q_t <= T(0) || T(16) * math::norm2(ms) >= q_t * q_t;
+    const bool shear = q_s <= T(0) || math::norm2(s.shear_force) * r2 >= q_s * q_s;
     if (tension || shear) {
       // Both at once: the criterion exceeded by the larger ratio names the mode.
+      const T sigma = fn / a + T(4) * math::norm(ms) / (a * r);
+      const T tau = math::norm(s.shear_force) / a + T(2) * std::abs(mn) / (a * r);
       s.mode = (tension && (!shear || sigma / p.tensile_strength >= tau / p.shear_strength)) ? BreakMode::tension
                                                                                              : BreakMode::shear;
       s.shear_force = {};
       s.moment = {};
-      return {{}, {}, c};
+      return {{}, {}, k.xi + arm_i};
     }
-    return {fn * n + s.shear_force, s.moment, c};
+    return {fn * n + s.shear_force, s.moment, k.xi + arm_i};
   }
 
   /// Elastic energy held by the bond, J.

@@ -77,14 +77,14 @@ ICEDEM_HD ICEDEM_INLINE Vec3<T> rotate(const Vec3<T>& v, const Vec3<T>& phi) {
 }
 
 /// Rotates v by a small rotation vector phi without trigonometry: v + phi x v + 1/2 phi x
-/// (phi x v), rescaled to |v|. Third-order accurate in |phi| and exactly length-preserving;
-/// the per-step rotations of bond and contact frames are far below 1e-2 rad.
+/// (phi x v), the rotation's series to second order. With a = phi x v and b = phi x a / 2,
+/// v.a = a.b = 0 and v.b = -|a|^2 / 2, so |r|^2 = |v|^2 + |b|^2: the length grows by a relative
+/// |b|^2 / |v|^2 <= |phi|^4 / 4, below double round-off for |phi| < 1e-4 rad (the per-step turn
+/// of a bond frame). Hence no rescaling to |v|, which cost a square root and a division.
 template <class T>
-ICEDEM_HD ICEDEM_INLINE Vec3<T> rotate_small(const Vec3<T>& v, const Vec3<T>& phi) {
+ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> rotate_small(const Vec3<T>& v, const Vec3<T>& phi) {
   const Vec3<T> c1 = cross(phi, v);
-  const Vec3<T> r = v + c1 + T(0.5) * cross(phi, c1);
-  const T before = norm2(v), after = norm2(r);
-  return after > T(0) ? r * std::sqrt(before / after) : r;
+  return v + c1 + T(0.5) * cross(phi, c1);
 }
 
 }  // namespace icedem::math
