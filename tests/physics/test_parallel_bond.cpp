@@ -453,3 +453,35 @@ TEST_CASE("parallel bond law: loads turn with a rigid rotation about an axis obl
   CHECK(icedem::math::norm(load.force - icedem::math::rotate(f0, turned)) < 1e-5 * icedem::math::norm(f0));
   CHECK(icedem::math::norm(load.moment - icedem::math::rotate(m0, turned)) < 1e-5 * icedem::math::norm(m0));
 }
+
+TEST_CASE("parallel bond: the pair of a broken bond touches through the contact law") {
+  // b moves toward a (1 cm/s) and across the axis (1.2296 cm/s): the bond is compressed and
+  // sheared, tau = ks ds reaches 1e5 Pa at step ceil(1e5 / (ks v dt)) = ceil(406.7) = 407
+  // (compression lowers sigma, no tensile break). From then on the spheres overlap by
+  // d = 2r - |xb - xa| and feel Hertz: Fn = 4/3 E* sqrt(R*) d^(3/2), E* = E / (2 (1 - nu^2)),
+  // R* = r / 2 (Hertz 1882; e = 1, so no damping term), along the line of centres.
+  const double vc = 1e-2, vs = 1.2296e-2, shear = 1e5;
+  auto sim = make_pair({{}, {}, {-vc, vs, 0}, {}}, unbreakable, shear);
+  const std::uint64_t n_break = first_step_reaching(shear, ks * vs * dt);
+  sim.run(n_break);
+  REQUIRE(sim.broken_bond_count() == 1);
+  CHECK(sim.breaks_since(0)[0].mode == BreakMode::shear);
+  CHECK(sim.pair_count() == 0);  // the pair is the bond's, not the contact list's
+  const auto ice = bond_test_ice();
+  const double e_star = ice.youngs_modulus / (2 * (1 - ice.poisson_ratio * ice.poisson_ratio)), r_star = r / 2;
+  for (int k = 0; k < 3; ++k) {
+    sim.run(100);
+    const V3 d = sim.position(1) - sim.position(0);
+    const double overlap = 2 * r - icedem::math::norm(d);
+    CAPTURE(overlap);
+    REQUIRE(overlap > 0);
+    const double fn = 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(overlap, 1.5);
+    const V3 n = d / icedem::math::norm(d);
+    CHECK(-icedem::math::dot(sim.force(0), n) == doctest::Approx(fn).epsilon(1e-9));
+    CHECK(icedem::math::dot(sim.force(1), n) == doctest::Approx(fn).epsilon(1e-9));
+    CHECK(sim.bond_forces()[0].x == sim.force(0).x);
+    // Hertz energy 2/5 Fn d, plus the Mindlin spring's, which is positive.
+    CHECK(sim.energies().contact >= 0.4 * fn * overlap * (1 - 1e-9));
+    CHECK(sim.energies().bond == 0.0);
+  }
+}

@@ -19,7 +19,7 @@ struct IndexSink {
 
 /// A Backend names its container (`vector<T>`) and returns the Thrust execution policy that
 /// every algorithm of a step receives explicitly; `for_each(n, f)` calls f(i) for i in [0, n)
-/// (the passes of a step); `synchronize()` is the one wait per step.
+/// (the passes of a step); `synchronize()` waits for every queued pass (results read back).
 template <class B>
 concept Backend = requires {
   typename B::template vector<double>;

@@ -99,19 +99,42 @@ struct PairOut {
   T* energy;
 };
 
-/// Element-element contacts: one law evaluation per pair (i < j). A pair held by an intact
-/// bond feels no contact; once the bond breaks the contact law takes over. A bond never heals,
-/// so the outputs and history of a bonded pair, zeroed when the pair list is built, stay zero
-/// until it breaks: they are not written again (most pairs of level ice are bonded; this saves
-/// about 130 bytes of writes per pair and step).
-template <class Shape, class Law, class BondState, class T>
+/// Contact law of elements i and j, written to slot p of `out` (zero, and history reset, when
+/// they are apart). Shared by ContactPass and by BondPass for the pairs of broken bonds.
+template <class Shape, class Law, class T>
+ICEDEM_HD ICEDEM_INLINE void element_contact(const ElementView<T>& e, Index i, Index j, typename Law::History& history,
+                                             const contact::PairMaterial<T>* pair_table, unsigned n_materials,
+                                             const Law& law, T dt, const PairOut<T>& out, PairIndex p) {
+  const auto pc = Shape::pair_contact(e.x[i], e.radius[i], e.mass[i], e.x[j], e.radius[j], e.mass[j]);
+  if (pc.geometry.overlap <= T(0)) {
+    history = {};
+    out.force[p] = {};
+    out.torque_i[p] = {};
+    out.torque_j[p] = {};
+    out.energy[p] = T(0);
+    return;
+  }
+  const math::Vec3<T> ai = pc.point - e.x[i], aj = pc.point - e.x[j];
+  const contact::RelativeMotion<T> rel{(e.v[j] + math::cross(e.w[j], aj)) - (e.v[i] + math::cross(e.w[i], ai)),
+                                       e.w[j] - e.w[i]};
+  const auto& pm = pair_table[e.material[i] * n_materials + e.material[j]];
+  const contact::ContactForce<T> cf = law(pm, pc.geometry, rel, history, dt);
+  out.force[p] = cf.force;
+  out.torque_i[p] = math::cross(ai, cf.force) + cf.moment;
+  out.torque_j[p] = math::cross(aj, -cf.force) - cf.moment;
+  out.energy[p] = cf.energy;
+}
+
+/// Element-element contacts of the pairs that hold no bond: one law evaluation per pair (i < j).
+/// The pair list leaves bonded pairs out (neighbor::build_pairs): each is the bond's, through
+/// the bond law while it holds and the contact law once it has broken (BondPass). So level ice,
+/// whose near pairs are nearly all bonded, keeps a short contact list.
+template <class Shape, class Law, class T>
 struct ContactPass {
   static constexpr int cuda_min_blocks = pass_blocks;
   ElementView<T> e;
   const Index* pi;
   const Index* pj;
-  const PairIndex* bond_of;          // bond joining the pair, or no_index
-  const BondState* bond_state;       // null when the bond law is disabled
   typename Law::History* history;
   const contact::PairMaterial<T>* pair_table;
   unsigned n_materials;
@@ -120,36 +143,15 @@ struct ContactPass {
   Law law;
 
   ICEDEM_HD void operator()(PairIndex p) const {
-    const Index i = pi[p], j = pj[p];
-    bool bonded = false;
-    if constexpr (!std::is_same_v<BondState, void>) {
-      const PairIndex b = bond_of[p];
-      bonded = b != no_index && bond_state[b].mode == bonds::BreakMode::intact;
-    }
-    if (bonded) return;
-    const auto pc = Shape::pair_contact(e.x[i], e.radius[i], e.mass[i], e.x[j], e.radius[j], e.mass[j]);
-    if (pc.geometry.overlap <= T(0)) {
-      history[p] = {};
-      out.force[p] = {};
-      out.torque_i[p] = {};
-      out.torque_j[p] = {};
-      out.energy[p] = T(0);
-      return;
-    }
-    const math::Vec3<T> ai = pc.point - e.x[i], aj = pc.point - e.x[j];
-    const contact::RelativeMotion<T> rel{(e.v[j] + math::cross(e.w[j], aj)) - (e.v[i] + math::cross(e.w[i], ai)),
-                                         e.w[j] - e.w[i]};
-    const auto& pm = pair_table[e.material[i] * n_materials + e.material[j]];
-    const contact::ContactForce<T> cf = law(pm, pc.geometry, rel, history[p], dt);
-    out.force[p] = cf.force;
-    out.torque_i[p] = math::cross(ai, cf.force) + cf.moment;
-    out.torque_j[p] = math::cross(aj, -cf.force) - cf.moment;
-    out.energy[p] = cf.energy;
+    element_contact<Shape>(e, pi[p], pj[p], history[p], pair_table, n_materials, law, dt, out, p);
   }
 };
 
-/// Bonds: one law evaluation per bond; the step of failure and its place are recorded.
-template <class BondLaw, class T>
+/// Bonds: one bond-law evaluation per intact bond, the step of failure and its place recorded;
+/// the pair of a broken bond touches through the contact law, its history kept per bond (a
+/// bond never heals, so the pair is the bond's for good). The contact energy slot of a bond is
+/// written only once it has broken (zero before: the bond's elastic energy is BondLaw::energy).
+template <class BondLaw, class Shape, class Law, class T>
 struct BondPass {
   static constexpr int cuda_min_blocks = pass_blocks;
   ElementView<T> e;
@@ -159,23 +161,30 @@ struct BondPass {
   typename BondLaw::Params params;
   std::uint32_t* break_step;
   math::Vec3<T>* break_point;
+  typename Law::History* history;  // contact history of the broken bonds' pairs
+  const contact::PairMaterial<T>* pair_table;
+  unsigned n_materials;
   PairOut<T> out;
   std::uint32_t step;
   T dt;
   BondLaw law;
+  Law contact_law;
 
   ICEDEM_HD void operator()(PairIndex b) const {
     const Index i = bi[b], j = bj[b];
-    const bool was_intact = state[b].mode == bonds::BreakMode::intact;
+    if (state[b].mode != bonds::BreakMode::intact) {
+      element_contact<Shape>(e, i, j, history[b], pair_table, n_materials, contact_law, dt, out, b);
+      return;
+    }
     const bonds::BondKinematics<T> k{e.x[i], e.x[j], e.v[i], e.v[j], e.w[i], e.w[j], e.radius[i], e.radius[j]};
     const bonds::BondLoad<T> load = law.update(params, k, state[b], dt);
-    if (was_intact && state[b].mode != bonds::BreakMode::intact) {
+    if (state[b].mode != bonds::BreakMode::intact) {
       break_step[b] = step;
       break_point[b] = load.point;
     }
     out.force[b] = load.force;
-    out.torque_i[b] = math::cross(load.point - e.x[i], load.force) + load.moment;
-    out.torque_j[b] = math::cross(load.point - e.x[j], -load.force) - load.moment;
+    out.torque_i[b] = math::cross(load.point - k.xi, load.force) + load.moment;
+    out.torque_j[b] = math::cross(load.point - k.xj, -load.force) - load.moment;
   }
 };
 
@@ -434,25 +443,6 @@ struct CarryHistory {
         }
       new_history[q] = h;
     }
-  }
-};
-
-/// For each contact pair, the bond that joins the same two elements (bonds are few per element).
-struct FindBond {
-  const Index* pi;
-  const Index* pj;
-  const PairIndex* bond_offset;  // bond rows by lower end
-  const Index* bond_j;
-  PairIndex* bond_of;
-  ICEDEM_HD void operator()(PairIndex p) const {
-    const Index i = pi[p], j = pj[p];
-    PairIndex found = no_index;
-    for (PairIndex b = bond_offset[i]; b < bond_offset[i + 1]; ++b)
-      if (bond_j[b] == j) {
-        found = b;
-        break;
-      }
-    bond_of[p] = found;
   }
 };
 

@@ -364,7 +364,9 @@ class Simulation {
     if (needs_rebuild()) rebuild();
     force_pass(dt_);
     ++step_;
-    Backend::synchronize();
+    // No wait here: the next step's DriftPass queues behind this force pass, and its rebuild
+    // check is the step's one synchronisation (a wait at the end of each step too left the GPU
+    // idle for a kernel launch twice a step).
   }
   void run(std::uint64_t steps) {
     for (std::uint64_t s = 0; s < steps; ++s) step();
@@ -403,15 +405,20 @@ class Simulation {
   V3 torque(Index i) const { return t_[i]; }
   T mass(Index i) const { return mass_[i]; }
 
-  /// Current contact candidate pairs (i < j, within ri + rj + skin at the last rebuild).
+  /// Current contact candidate pairs (i < j, within ri + rj + skin at the last rebuild, no bond
+  /// between them: the pair of a bond, broken or not, is the bond's, see BondPass).
   std::vector<std::pair<Index, Index>> contact_pairs() const {
     const auto a = to_host(pairs_.i), b = to_host(pairs_.j);
     std::vector<std::pair<Index, Index>> out(a.size());
     for (std::size_t k = 0; k < a.size(); ++k) out[k] = {a[k], b[k]};
     return out;
   }
-  /// Contact force on the lower element of each candidate pair, N (zero when apart).
+  /// Contact force on the lower element of each candidate pair, N (zero when apart); the
+  /// contacts of broken bonds' pairs are in bond_forces().
   std::vector<V3> contact_forces() const { return to_host(pair_force_); }
+  /// Force on the lower element of each bond, N: the bond's while it holds, then the contact
+  /// law's between its two elements (zero when apart).
+  std::vector<V3> bond_forces() const { return to_host(bond_force_); }
 
   /// Bond ends (host copy).
   std::vector<std::pair<Index, Index>> bond_ends() const {
@@ -473,6 +480,10 @@ class Simulation {
     e.contact = detail::deterministic_reduce<Backend>(detail::ReadScalar<T>{thrust::raw_pointer_cast(pair_energy_.data())},
                                                       pairs_.size(), T(0), detail::Plus{}, scalar_scratch_);
     if constexpr (BondLaw::enabled) {
+      // The pairs of broken bonds touch through the contact law too (BondPass).
+      e.contact += detail::deterministic_reduce<Backend>(detail::ReadScalar<T>{thrust::raw_pointer_cast(bond_energy_.data())},
+                                                         static_cast<PairIndex>(bi_.size()), T(0), detail::Plus{},
+                                                         scalar_scratch_);
       detail::BondEnergy<BondLaw, T> be{thrust::raw_pointer_cast(x_.data()), thrust::raw_pointer_cast(bi_.data()),
                                         thrust::raw_pointer_cast(bj_.data()), thrust::raw_pointer_cast(bond_state_.data()),
                                         bond_params_};
@@ -488,9 +499,10 @@ class Simulation {
     add(x_); add(v_); add(w_); add(f_); add(t_); add(f_ext_); add(x_ref_); add(radius_); add(mass_);
     add(inv_mass_); add(inv_inertia_); add(material_); add(flags_);
     add(pairs_.i); add(pairs_.j); add(pairs_.offset); add(pairs_.by_j); add(pairs_.offset_j);
-    add(pair_bond_); add(pair_history_); add(pair_force_); add(pair_torque_i_); add(pair_torque_j_); add(pair_energy_);
+    add(pair_history_); add(pair_force_); add(pair_torque_i_); add(pair_torque_j_); add(pair_energy_);
     add(bi_); add(bj_); add(bond_offset_); add(bond_by_j_); add(bond_offset_j_); add(bond_state_);
-    add(bond_force_); add(bond_torque_i_); add(bond_torque_j_); add(break_step_); add(break_point_);
+    add(bond_force_); add(bond_torque_i_); add(bond_torque_j_); add(bond_energy_); add(bond_history_);
+    add(break_step_); add(break_point_);
     add(cells_.keys); add(cells_.sorted); add(cells_.begin); add(cells_.end);
     add(wc_offset_); add(wc_triangle_); add(wc_history_); add(wc_force_); add(wc_moment_); add(wc_torque_);
     return b;
@@ -528,7 +540,6 @@ class Simulation {
     a.array("pair_by_j", to_host(pairs_.by_j));
     a.array("pair_offset_j", to_host(pairs_.offset_j));
     a.array("pair_history", to_host(pair_history_));
-    a.array("pair_bond", to_host(pair_bond_));
     a.array("pair_force", to_host(pair_force_));
     a.array("pair_torque_i", to_host(pair_torque_i_));
     a.array("pair_torque_j", to_host(pair_torque_j_));
@@ -537,6 +548,8 @@ class Simulation {
     a.array("bond_force", to_host(bond_force_));
     a.array("bond_torque_i", to_host(bond_torque_i_));
     a.array("bond_torque_j", to_host(bond_torque_j_));
+    a.array("bond_energy", to_host(bond_energy_));
+    a.array("bond_history", to_host(bond_history_));
     a.array("break_step", to_host(break_step_));
     a.array("break_point", to_host(break_point_));
     a.array("wall_offset", to_host(wc_offset_));
@@ -581,11 +594,12 @@ class Simulation {
     auto poff = a.array<PairIndex>("pair_offset", n + 1), pbyj = a.array<PairIndex>("pair_by_j", np),
          poffj = a.array<PairIndex>("pair_offset_j", n + 1);
     auto phist = a.array<History>("pair_history", np);
-    auto pbond = a.array<PairIndex>("pair_bond", np);
     auto pf = a.array<V3>("pair_force", np), pti = a.array<V3>("pair_torque_i", np), ptj = a.array<V3>("pair_torque_j", np);
     auto pe = a.array<T>("pair_energy", np);
     auto bstate = a.array<BondState>("bond_state", nb);
     auto bf = a.array<V3>("bond_force", nb), bti = a.array<V3>("bond_torque_i", nb), btj = a.array<V3>("bond_torque_j", nb);
+    auto be = a.array<T>("bond_energy", nb);
+    auto bhist = a.array<History>("bond_history", nb);
     auto bstep = a.array<std::uint32_t>("break_step", nb);
     auto bpoint = a.array<V3>("break_point", nb);
     auto woff = a.array<PairIndex>("wall_offset", n + 1);
@@ -599,8 +613,8 @@ class Simulation {
     if (poff.back() != PairIndex(np) || poffj.back() != PairIndex(np)) bad("pair rows do not end at the pair count");
     if (woff.back() != PairIndex(nq)) bad("wall-contact rows do not end at their count");
     for (std::int64_t q = 0; q < np; ++q)
-      if (pi[q] >= Index(n) || pj[q] >= Index(n) || pbyj[q] >= PairIndex(np) || (pbond[q] != no_index && pbond[q] >= PairIndex(nb)))
-        bad("pair " + std::to_string(q) + " names an element, pair or bond that does not exist");
+      if (pi[q] >= Index(n) || pj[q] >= Index(n) || pbyj[q] >= PairIndex(np))
+        bad("pair " + std::to_string(q) + " names an element or pair that does not exist");
     for (std::int64_t q = 0; q < nq; ++q)
       if (wtri[q] >= h_tri_.size()) bad("wall contact " + std::to_string(q) + " names a triangle that does not exist");
     for (std::int64_t k = 0; k < n; ++k)
@@ -614,10 +628,11 @@ class Simulation {
     from_host(x_, x); from_host(v_, v); from_host(w_, w); from_host(f_, f); from_host(t_, t);
     from_host(f_ext_, f_ext); from_host(x_ref_, x_ref); from_host(moved_, moved);
     from_host(pairs_.i, pi); from_host(pairs_.j, pj); from_host(pairs_.offset, poff); from_host(pairs_.by_j, pbyj);
-    from_host(pairs_.offset_j, poffj); from_host(pair_history_, phist); from_host(pair_bond_, pbond);
+    from_host(pairs_.offset_j, poffj); from_host(pair_history_, phist);
     from_host(pair_force_, pf); from_host(pair_torque_i_, pti); from_host(pair_torque_j_, ptj); from_host(pair_energy_, pe);
     from_host(bond_state_, bstate); from_host(bond_force_, bf); from_host(bond_torque_i_, bti);
-    from_host(bond_torque_j_, btj); from_host(break_step_, bstep); from_host(break_point_, bpoint);
+    from_host(bond_torque_j_, btj); from_host(bond_energy_, be); from_host(bond_history_, bhist);
+    from_host(break_step_, bstep); from_host(break_point_, bpoint);
     from_host(wc_offset_, woff); from_host(wc_triangle_, wtri); from_host(wc_history_, whist);
     from_host(wc_force_, wf); from_host(wc_moment_, wm); from_host(wc_torque_, wt);
     place_walls();
@@ -816,6 +831,8 @@ class Simulation {
       bond_force_.assign(nb, V3{});
       bond_torque_i_.assign(nb, V3{});
       bond_torque_j_.assign(nb, V3{});
+      bond_energy_.assign(nb, T(0));
+      bond_history_.assign(nb, History{});
       break_step_.assign(nb, 0xffffffffu);
       break_point_.assign(nb, V3{});
     } else {
@@ -888,7 +905,10 @@ class Simulation {
     // Element pairs, with their history carried over by (i, j).
     std::swap(old_pairs_, pairs_);
     old_pair_history_.swap(pair_history_);
-    neighbor::build_pairs(cells_, x_, radius_, settings_.skin, pairs_);
+    neighbor::BondRows bonded;
+    if constexpr (BondLaw::enabled)
+      bonded = {thrust::raw_pointer_cast(bond_offset_.data()), thrust::raw_pointer_cast(bj_.data())};
+    neighbor::build_pairs(cells_, x_, radius_, settings_.skin, pairs_, bonded);
     const PairIndex np = pairs_.size();
     pair_history_.resize(np);
     if (old_pairs_.offset.size() == pairs_.offset.size()) {
@@ -899,21 +919,11 @@ class Simulation {
     } else {
       thrust::fill(Backend::policy(), pair_history_.begin(), pair_history_.end(), History{});
     }
-    pair_bond_.resize(np);
-    if constexpr (BondLaw::enabled) {
-      launch(np, detail::FindBond{thrust::raw_pointer_cast(pairs_.i.data()), thrust::raw_pointer_cast(pairs_.j.data()),
-                                  thrust::raw_pointer_cast(bond_offset_.data()), thrust::raw_pointer_cast(bj_.data()),
-                                  thrust::raw_pointer_cast(pair_bond_.data())});
-    }
-    // Zero: ContactPass leaves the outputs of bonded pairs as they are (they stay zero).
+    // ContactPass writes every pair's outputs at every step.
     pair_force_.resize(np);
     pair_torque_i_.resize(np);
     pair_torque_j_.resize(np);
     pair_energy_.resize(np);
-    thrust::fill(Backend::policy(), pair_force_.begin(), pair_force_.end(), V3{});
-    thrust::fill(Backend::policy(), pair_torque_i_.begin(), pair_torque_i_.end(), V3{});
-    thrust::fill(Backend::policy(), pair_torque_j_.begin(), pair_torque_j_.end(), V3{});
-    thrust::fill(Backend::policy(), pair_energy_.begin(), pair_energy_.end(), T(0));
 
     rebuild_walls();
     thrust::copy(Backend::policy(), x_.begin(), x_.end(), x_ref_.begin());
@@ -970,22 +980,20 @@ class Simulation {
     const auto ev = element_view();
     const detail::PairOut<T> cout{thrust::raw_pointer_cast(pair_force_.data()), thrust::raw_pointer_cast(pair_torque_i_.data()),
                                   thrust::raw_pointer_cast(pair_torque_j_.data()), thrust::raw_pointer_cast(pair_energy_.data())};
-    using BondStateOrVoid = std::conditional_t<BondLaw::enabled, BondState, void>;
-    const BondStateOrVoid* bstate = nullptr;
-    if constexpr (BondLaw::enabled) bstate = thrust::raw_pointer_cast(bond_state_.data());
-    launch(pairs_.size(), detail::ContactPass<Shape, Law, BondStateOrVoid, T>{
-                              ev, thrust::raw_pointer_cast(pairs_.i.data()), thrust::raw_pointer_cast(pairs_.j.data()),
-                              thrust::raw_pointer_cast(pair_bond_.data()), bstate,
-                              thrust::raw_pointer_cast(pair_history_.data()), thrust::raw_pointer_cast(pair_table_.data()),
-                              n_materials_, cout, dt, Law{}});
+    launch(pairs_.size(), detail::ContactPass<Shape, Law, T>{ev, thrust::raw_pointer_cast(pairs_.i.data()),
+                                                           thrust::raw_pointer_cast(pairs_.j.data()),
+                                                           thrust::raw_pointer_cast(pair_history_.data()),
+                                                           thrust::raw_pointer_cast(pair_table_.data()), n_materials_, cout,
+                                                           dt, Law{}});
     const detail::PairOut<T> bout{thrust::raw_pointer_cast(bond_force_.data()), thrust::raw_pointer_cast(bond_torque_i_.data()),
-                                  thrust::raw_pointer_cast(bond_torque_j_.data()), nullptr};
+                                  thrust::raw_pointer_cast(bond_torque_j_.data()), thrust::raw_pointer_cast(bond_energy_.data())};
     if constexpr (BondLaw::enabled) {
-      launch(bi_.size(), detail::BondPass<BondLaw, T>{ev, thrust::raw_pointer_cast(bi_.data()), thrust::raw_pointer_cast(bj_.data()),
-                                                      thrust::raw_pointer_cast(bond_state_.data()), bond_params_,
-                                                      thrust::raw_pointer_cast(break_step_.data()),
-                                                      thrust::raw_pointer_cast(break_point_.data()), bout,
-                                                      static_cast<std::uint32_t>(step_ + 1), dt, BondLaw{}});
+      launch(bi_.size(), detail::BondPass<BondLaw, Shape, Law, T>{
+                             ev, thrust::raw_pointer_cast(bi_.data()), thrust::raw_pointer_cast(bj_.data()),
+                             thrust::raw_pointer_cast(bond_state_.data()), bond_params_,
+                             thrust::raw_pointer_cast(break_step_.data()), thrust::raw_pointer_cast(break_point_.data()),
+                             thrust::raw_pointer_cast(bond_history_.data()), thrust::raw_pointer_cast(pair_table_.data()),
+                             n_materials_, bout, static_cast<std::uint32_t>(step_ + 1), dt, BondLaw{}, Law{}});
     }
     const detail::Rows crows{thrust::raw_pointer_cast(pairs_.offset.data()), thrust::raw_pointer_cast(pairs_.by_j.data()),
                              thrust::raw_pointer_cast(pairs_.offset_j.data())};
@@ -1042,7 +1050,6 @@ class Simulation {
   neighbor::CellIndex<Backend, T> cells_;
   neighbor::PairRows<Backend> pairs_, old_pairs_;
   vec<History> pair_history_, old_pair_history_;
-  vec<PairIndex> pair_bond_;
   vec<V3> pair_force_, pair_torque_i_, pair_torque_j_;
   vec<T> pair_energy_;
 
@@ -1051,6 +1058,8 @@ class Simulation {
   vec<PairIndex> bond_offset_, bond_by_j_, bond_offset_j_;
   vec<BondState> bond_state_;
   vec<V3> bond_force_, bond_torque_i_, bond_torque_j_;
+  vec<T> bond_energy_;          // contact energy of a broken bond's pair, J (zero while intact)
+  vec<History> bond_history_;   // contact history of a broken bond's pair
   vec<std::uint32_t> break_step_;
   vec<V3> break_point_;
 

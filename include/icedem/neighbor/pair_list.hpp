@@ -14,6 +14,13 @@
 
 namespace icedem::neighbor {
 
+/// Bonds in rows by their lower end (bond ids offset[i] .. offset[i+1], upper ends j), whose
+/// pairs the contact list leaves out; offset null when there are no bonds.
+struct BondRows {
+  const PairIndex* offset = nullptr;
+  const Index* j = nullptr;
+};
+
 namespace detail {
 
 template <class T>
@@ -28,8 +35,8 @@ struct CellKeys {
   }
 };
 
-/// Visits every j > i within ri + rj + skin, in a fixed order (cells z, y, x; then the
-/// sorted order inside a cell), and calls emit(j) for each.
+/// Visits every j > i within ri + rj + skin that is not bonded to i, in a fixed order (cells
+/// z, y, x; then the sorted order inside a cell), and calls emit(j) for each.
 template <class T>
 struct PairScan {
   const math::Vec3<T>* x;
@@ -39,6 +46,15 @@ struct PairScan {
   const Index* cell_end;
   CellGrid<T> grid;
   T skin;
+  BondRows bonds;
+
+  /// Whether a bond joins i and j > i (a bond's row is its lower end; a few per element).
+  ICEDEM_HD bool bonded(Index i, Index j) const {
+    if (bonds.offset == nullptr) return false;
+    for (PairIndex b = bonds.offset[i]; b < bonds.offset[i + 1]; ++b)
+      if (bonds.j[b] == j) return true;
+    return false;
+  }
 
   template <class Emit>
   ICEDEM_HD void operator()(Index i, Emit&& emit) const {
@@ -57,7 +73,7 @@ struct PairScan {
             const Index j = sorted[s];
             if (j <= i) continue;
             const T cut = ri + radius[j] + skin;
-            if (math::norm2(x[j] - xi) < cut * cut) emit(j);
+            if (math::norm2(x[j] - xi) < cut * cut && !bonded(i, j)) emit(j);
           }
         }
       }
@@ -122,10 +138,10 @@ struct CellIndex {
                         thrust::counting_iterator<CellId>(static_cast<CellId>(nc)), end.begin());
   }
 
-  detail::PairScan<T> scanner(const vec<math::Vec3<T>>& x, const vec<T>& radius, T skin) const {
+  detail::PairScan<T> scanner(const vec<math::Vec3<T>>& x, const vec<T>& radius, T skin, BondRows bonds = {}) const {
     return {thrust::raw_pointer_cast(x.data()), thrust::raw_pointer_cast(radius.data()),
             thrust::raw_pointer_cast(sorted.data()), thrust::raw_pointer_cast(begin.data()),
-            thrust::raw_pointer_cast(end.data()), grid, skin};
+            thrust::raw_pointer_cast(end.data()), grid, skin, bonds};
   }
 };
 
@@ -153,12 +169,13 @@ struct PairRows {
   }
 };
 
-/// Builds the contact candidate rows: pairs within ri + rj + skin.
+/// Builds the contact candidate rows: pairs within ri + rj + skin, less those that `bonds` joins.
 template <class Backend, class T>
 void build_pairs(const CellIndex<Backend, T>& cells, const typename Backend::template vector<math::Vec3<T>>& x,
-                 const typename Backend::template vector<T>& radius, T skin, PairRows<Backend>& rows) {
+                 const typename Backend::template vector<T>& radius, T skin, PairRows<Backend>& rows,
+                 BondRows bonds = {}) {
   const Index n = static_cast<Index>(x.size());
-  const auto scan = cells.scanner(x, radius, skin);
+  const auto scan = cells.scanner(x, radius, skin, bonds);
   rows.offset.resize(static_cast<std::size_t>(n) + 1);
   Backend::for_each(n, detail::CountPairs<T>{scan, thrust::raw_pointer_cast(rows.offset.data())});
   rows.offset[n] = 0;
