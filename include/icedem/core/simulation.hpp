@@ -16,6 +16,7 @@
 #include <thrust/copy.h>
 #include <thrust/count.h>
 #include <thrust/fill.h>
+#include <thrust/gather.h>
 #include <thrust/host_vector.h>
 #include <thrust/iterator/counting_iterator.h>
 #include <thrust/scan.h>
@@ -434,23 +435,30 @@ class Simulation {
     return static_cast<std::size_t>(thrust::count_if(Backend::policy(), break_step_.begin(), break_step_.end(),
                                                      detail::NotIntact{}));
   }
-  /// Bonds broken at or after step `since`, in bond order.
+  /// Bonds broken at or after step `since`, in bond order. Found and gathered on the backend,
+  /// then copied back in one piece per field (a burst of breaks costs no copy per break).
   std::vector<BreakEvent<T>> breaks_since(std::uint64_t since) const {
     std::vector<BreakEvent<T>> out;
     if constexpr (BondLaw::enabled) {
       const PairIndex nb = static_cast<PairIndex>(bi_.size());
-      vec<PairIndex> ids(nb);
+      break_ids_.resize(nb);
       auto end = thrust::copy_if(Backend::policy(), thrust::counting_iterator<PairIndex>(0),
-                                 thrust::counting_iterator<PairIndex>(nb), ids.begin(),
+                                 thrust::counting_iterator<PairIndex>(nb), break_ids_.begin(),
                                  detail::BrokenSince{thrust::raw_pointer_cast(break_step_.data()),
                                                      static_cast<std::uint32_t>(since)});
-      ids.resize(static_cast<std::size_t>(end - ids.begin()));
-      const auto h_ids = to_host(ids);
-      for (PairIndex b : h_ids) {
-        const std::uint32_t s = break_step_[b];
-        const BondState st = bond_state_[b];
-        out.push_back({s, T(s) * dt_, break_point_[b], st.mode, bi_[b], bj_[b]});
-      }
+      const auto count = static_cast<std::size_t>(end - break_ids_.begin());
+      if (count == 0) return out;
+      auto gathered = [&](const auto& field) {
+        vec<typename std::decay_t<decltype(field)>::value_type> g(count);
+        thrust::gather(Backend::policy(), break_ids_.begin(), end, field.begin(), g.begin());
+        return to_host(g);
+      };
+      const auto step = gathered(break_step_);
+      const auto state = gathered(bond_state_);
+      const auto point = gathered(break_point_);
+      const auto i = gathered(bi_), j = gathered(bj_);
+      out.reserve(count);
+      for (std::size_t k = 0; k < count; ++k) out.push_back({step[k], T(step[k]) * dt_, point[k], state[k].mode, i[k], j[k]});
     }
     return out;
   }
@@ -1075,6 +1083,7 @@ class Simulation {
 
   // reduction scratch
   mutable vec<T> scalar_scratch_;
+  mutable vec<PairIndex> break_ids_;  // breaks_since: ids of the bonds found
   mutable vec<detail::Box<T>> box_scratch_;
   mutable vec<Energies<T>> energy_scratch_;
   mutable vec<WallLoad<T>> wall_scratch_;
