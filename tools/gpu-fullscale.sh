@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # The full-scale cone (bench/cases/cone_jz20_fullscale.cfg) in parts of at most one device call
-# each: `start` builds (register caps 3 and 1 side by side), runs the CUDA tests and the
-# bonded-slab benchmark for both caps, then the cone until the call's time is nearly spent,
-# saving a checkpoint in out/fullscale (kept on the machine while it stays warm); `resume`
-# continues from it. Both pack the records (no checkpoint, no frames) into $OUT.
+# each: `start` builds (register caps 3 and 1 side by side, and, when the call carries it, the
+# tree of an earlier commit in .gpu-baseline/ as a same-card baseline), runs the CUDA tests,
+# the bonded-slab benchmark of each build and a 0.6 s cone run of the baseline, then the cone
+# until the call's time is nearly spent, saving a checkpoint in out/fullscale (kept on the
+# machine while it stays warm); `resume` continues from it. Both pack the records (no
+# checkpoint, no frames) into $OUT.
 #   usage: tools/gpu-fullscale.sh start|resume [t_end] [call_seconds]
+#   baseline: git archive COMMIT CMakeLists.txt cmake include bench examples tests | tar -x -C .gpu-baseline
 set -uo pipefail
 cd "$(dirname "$0")/.."
 phase=${1:-start}
@@ -19,23 +22,30 @@ log() { echo "== $*" | tee -a "$out/fullscale.log"; }
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | tee -a "$out/fullscale.log"
 git rev-parse --short HEAD 2>/dev/null | sed 's/^/commit /' | tee -a "$out/fullscale.log"
 if [ "$phase" = start ]; then
-  for b in 3 1; do
-    (
-      targets="bonded_slab_cuda"
-      [ $b = 3 ] && targets="$targets level_ice_cone_cuda icedem_cuda_tests"
-      cmake -S . -B build-gpu-b$b -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90 -DICEDEM_BUILD_TESTS=ON \
-        -DICEDEM_BUILD_EXAMPLES=ON -DCMAKE_CUDA_FLAGS="-DICEDEM_CUDA_PASS_BLOCKS=$b" > "$out/configure-b$b.log" 2>&1
-      cmake --build build-gpu-b$b -j 8 --target $targets > "$out/build-b$b.log" 2>&1 || tail -30 "$out/build-b$b.log"
-    ) &
-  done
+  build() {  # build <dir> <source> <blocks> <targets...>
+    local dir=$1 src=$2 b=$3; shift 3
+    cmake -S "$src" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90 -DICEDEM_BUILD_TESTS=ON \
+      -DICEDEM_BUILD_EXAMPLES=ON -DCMAKE_CUDA_FLAGS="-DICEDEM_CUDA_PASS_BLOCKS=$b" > "$out/configure-$(basename "$dir").log" 2>&1
+    cmake --build "$dir" -j 6 --target "$@" > "$out/build-$(basename "$dir").log" 2>&1 || tail -30 "$out/build-$(basename "$dir").log"
+  }
+  build build-gpu-b3 . 3 bonded_slab_cuda level_ice_cone_cuda icedem_cuda_tests &
+  build build-gpu-b1 . 1 bonded_slab_cuda &
+  [ -d .gpu-baseline ] && build "$PWD/build-gpu-base" .gpu-baseline 3 bonded_slab_cuda level_ice_cone_cuda &
   wait
   log "build $(( $(date +%s) - t0 )) s"
   build-gpu-b3/tests/cuda/icedem_cuda_tests --duration=true > "$out/cuda-tests.log" 2>&1
   log "icedem_cuda_tests rc $?: $(grep -E '^\[doctest\] (test cases|assertions)' "$out/cuda-tests.log" | tr '\n' ' ')"
-  for b in 3 1; do
-    log "bonded slab, register cap blocks=$b"
-    timeout 60 build-gpu-b$b/bench/bonded_slab_cuda 100000 2000 2>&1 | tee -a "$out/fullscale.log" | tail -6
+  for b in b3 b1 base; do
+    [ -x build-gpu-$b/bench/bonded_slab_cuda ] || continue
+    log "bonded slab, build $b"
+    timeout 60 build-gpu-$b/bench/bonded_slab_cuda 1000000 500 2>&1 | tee -a "$out/fullscale.log" | tail -5
   done
+  if [ -x build-gpu-base/examples/level_ice_cone_cuda ]; then
+    log "baseline cone, t_end 0.6"
+    timeout 120 build-gpu-base/examples/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=0.6 \
+      output_dir=out/cone-base > "$out/cone-base.log" 2>&1
+    grep -E "spheres|steps/s|^done" "$out/cone-base.log" | tail -4 | tee -a "$out/fullscale.log"
+  fi
   rm -rf "$run"
   extra=""
 else
@@ -45,7 +55,7 @@ fi
 # Leave ~45 s for the set-up of the sheet (host side) and ~15 s for packing.
 limit=$(( budget - ($(date +%s) - t0) - 60 ))
 log "cone $phase: t_end $t_end, wall_limit $limit s"
-build-gpu-b3/examples/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=$t_end checkpoint_every=1 \
+build-gpu-b3/examples/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=$t_end checkpoint_every=2 \
   wall_limit=$limit output_dir=$run $extra > "$out/cone-$phase.log" 2>&1
 log "cone rc $?"
 grep -E "spheres|resumed|^done|horizontal|ISO|dominant|tensile|broken|stopped" "$out/cone-$phase.log" | tee -a "$out/fullscale.log"
