@@ -41,12 +41,13 @@ if [ "$phase" = start ]; then
     log "bonded slab, build $b"
     timeout 60 build-gpu-$b/bench/bonded_slab_cuda 1000000 500 2>&1 | tee -a "$out/fullscale.log" | tail -5
   done
-  if [ -x build-gpu-base/examples/level_ice_cone_cuda ]; then
-    log "baseline cone, t_end 0.3 ramp_time 0.2"
-    timeout 90 build-gpu-base/examples/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=0.3 ramp_time=0.2 \
-      output_dir=out/cone-base > "$logs/cone-base.log" 2>&1
-    grep -E "spheres|steps/s|^done" "$logs/cone-base.log" | tail -4 | tee -a "$out/fullscale.log"
-  fi
+  for b in base b3; do  # the same short cone on both trees
+    [ -x build-gpu-$b/examples/level_ice_cone_cuda ] || continue
+    log "cone t_end 0.3 ramp_time 0.2, build $b"
+    timeout 90 build-gpu-$b/examples/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=0.3 ramp_time=0.2 \
+      output_dir=out/cone-short-$b > "$logs/cone-short-$b.log" 2>&1
+    grep -E "spheres|^done|broken" "$logs/cone-short-$b.log" | tail -3 | tee -a "$out/fullscale.log"
+  done
   if command -v ncu > /dev/null; then
     log "ncu, a few full-scale steps"
     timeout 100 ncu --launch-skip 400 --launch-count 28 --section SpeedOfLight --section LaunchStats --section Occupancy \
