@@ -32,12 +32,13 @@ double modelled_bytes(const Sim& sim) {
   const double n = sim.size(), nb = sim.bond_count(), np = sim.pair_count();
   // drift: read x v w f t inv_m inv_i flags, write x v w; rebuild check: read x x_ref
   const double drift = n * (5 * v3 + 2 * s + 1 + 3 * v3) + n * 2 * v3;
-  // bond pass: ends, state read + write, force/torque_i/torque_j written
-  const double bond = nb * (2 * 4 + 2 * sizeof(typename Sim::BondState) + 3 * v3);
-  // contact pass: ends, bond id, history read + write, outputs written
-  const double contact = np * (2 * 4 + 4 + 2 * sizeof(typename Sim::History) + 3 * v3 + s);
-  // element pass: row offsets, gathered force + torque per incidence, element read, f t v w written
-  const double element = n * (4 * 2 * 4 + 2 * 4 + (5 * v3 + 4 * s + 4 + 1) + 4 * v3) + 2 * (nb + np) * (2 * v3 + 4);
+  // bond pass: ends, state read + write, force and torque on i written
+  const double bond = nb * (2 * 4 + 2 * sizeof(typename Sim::BondState) + 2 * v3);
+  // contact pass (pairs without a bond): ends, history read + write, outputs written
+  const double contact = np * (2 * 4 + 2 * sizeof(typename Sim::History) + 2 * v3 + s);
+  // element pass: row offsets, gathered force + torque per incidence (and the lower end's id at
+  // the upper end), element read, f t v w written
+  const double element = n * (4 * 2 * 4 + 2 * 4 + (5 * v3 + 4 * s + 4 + 1) + 4 * v3) + (nb + np) * (4 * v3 + 4 + 4);
   return drift + bond + contact + element;
 }
 

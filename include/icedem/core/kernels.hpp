@@ -90,12 +90,14 @@ struct SetPrescribedVelocity {
   }
 };
 
-/// Pair results, stored once per pair and gathered by both ends.
+/// Pair results, stored once per pair and gathered by both ends. Only i's torque is stored:
+/// about the two centres the torques of a pair sum to (xj - xi) x F whatever the contact point
+/// p and couple M ((p - xi) x F + M + (p - xj) x (-F) - M), so j takes (xj - xi) x F - torque_i
+/// (ElementPass), which saves 24 bytes of writes and of reads per pair and step.
 template <class T>
 struct PairOut {
   math::Vec3<T>* force;     // on i
-  math::Vec3<T>* torque_i;  // on i, arm included
-  math::Vec3<T>* torque_j;  // on j, arm included
+  math::Vec3<T>* torque_i;  // on i about its centre, arm included
   T* energy;
 };
 
@@ -110,7 +112,6 @@ ICEDEM_HD ICEDEM_INLINE void element_contact(const ElementView<T>& e, Index i, I
     history = {};
     out.force[p] = {};
     out.torque_i[p] = {};
-    out.torque_j[p] = {};
     out.energy[p] = T(0);
     return;
   }
@@ -121,7 +122,6 @@ ICEDEM_HD ICEDEM_INLINE void element_contact(const ElementView<T>& e, Index i, I
   const contact::ContactForce<T> cf = law(pm, pc.geometry, rel, history, dt);
   out.force[p] = cf.force;
   out.torque_i[p] = math::cross(ai, cf.force) + cf.moment;
-  out.torque_j[p] = math::cross(aj, -cf.force) - cf.moment;
   out.energy[p] = cf.energy;
 }
 
@@ -184,7 +184,6 @@ struct BondPass {
     }
     out.force[b] = load.force;
     out.torque_i[b] = math::cross(load.point - k.xi, load.force) + load.moment;
-    out.torque_j[b] = math::cross(load.point - k.xj, -load.force) - load.moment;
   }
 };
 
@@ -193,6 +192,7 @@ struct Rows {
   const PairIndex* offset;
   const PairIndex* by_j;
   const PairIndex* offset_j;
+  const Index* lower;  // lower end i of each pair
 };
 
 /// Element-wall contacts of one element and their load on each wall.
@@ -326,15 +326,19 @@ struct ElementPass {
   T local_damping;
   T dt;
 
-  ICEDEM_HD static void gather(Index i, const Rows& rows, const PairOut<T>& out, math::Vec3<T>& f, math::Vec3<T>& t) {
+  /// Element i as the lower end of its pairs (force and torque as stored) and as the upper
+  /// end (the opposite force, torque (xi - x_lower) x F - torque_lower: see PairOut).
+  ICEDEM_HD void gather(Index i, const math::Vec3<T>& xi, const Rows& rows, const PairOut<T>& out, math::Vec3<T>& f,
+                        math::Vec3<T>& t) const {
     for (PairIndex q = rows.offset[i]; q < rows.offset[i + 1]; ++q) {
       f += out.force[q];
       t += out.torque_i[q];
     }
     for (PairIndex q = rows.offset_j[i]; q < rows.offset_j[i + 1]; ++q) {
       const PairIndex p = rows.by_j[q];
-      f -= out.force[p];
-      t += out.torque_j[p];
+      const math::Vec3<T> force = out.force[p];
+      f -= force;
+      t += math::cross(xi - e.x[rows.lower[p]], force) - out.torque_i[p];
     }
   }
 
@@ -342,8 +346,8 @@ struct ElementPass {
     const math::Vec3<T> x = e.x[i], v = e.v[i], w = e.w[i];
     const T r = e.radius[i], m = e.mass[i];
     math::Vec3<T> f = e.f_ext[i] + gravity * m, t{};
-    gather(i, contacts, contact_out, f, t);
-    if (has_bonds) gather(i, bonds, bond_out, f, t);
+    gather(i, x, contacts, contact_out, f, t);
+    if (has_bonds) gather(i, x, bonds, bond_out, f, t);
     for (PairIndex q = wall_offset[i]; q < wall_offset[i + 1]; ++q) {
       f -= wall_force[q];
       t += wall_element_torque[q];

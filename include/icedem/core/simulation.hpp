@@ -507,9 +507,9 @@ class Simulation {
     add(x_); add(v_); add(w_); add(f_); add(t_); add(f_ext_); add(x_ref_); add(radius_); add(mass_);
     add(inv_mass_); add(inv_inertia_); add(material_); add(flags_);
     add(pairs_.i); add(pairs_.j); add(pairs_.offset); add(pairs_.by_j); add(pairs_.offset_j);
-    add(pair_history_); add(pair_force_); add(pair_torque_i_); add(pair_torque_j_); add(pair_energy_);
+    add(pair_history_); add(pair_force_); add(pair_torque_i_); add(pair_energy_);
     add(bi_); add(bj_); add(bond_offset_); add(bond_by_j_); add(bond_offset_j_); add(bond_state_);
-    add(bond_force_); add(bond_torque_i_); add(bond_torque_j_); add(bond_energy_); add(bond_history_);
+    add(bond_force_); add(bond_torque_i_); add(bond_energy_); add(bond_history_);
     add(break_step_); add(break_point_);
     add(cells_.keys); add(cells_.sorted); add(cells_.begin); add(cells_.end);
     add(wc_offset_); add(wc_triangle_); add(wc_history_); add(wc_force_); add(wc_moment_); add(wc_torque_);
@@ -550,12 +550,10 @@ class Simulation {
     a.array("pair_history", to_host(pair_history_));
     a.array("pair_force", to_host(pair_force_));
     a.array("pair_torque_i", to_host(pair_torque_i_));
-    a.array("pair_torque_j", to_host(pair_torque_j_));
     a.array("pair_energy", to_host(pair_energy_));
     a.array("bond_state", to_host(bond_state_));
     a.array("bond_force", to_host(bond_force_));
     a.array("bond_torque_i", to_host(bond_torque_i_));
-    a.array("bond_torque_j", to_host(bond_torque_j_));
     a.array("bond_energy", to_host(bond_energy_));
     a.array("bond_history", to_host(bond_history_));
     a.array("break_step", to_host(break_step_));
@@ -602,10 +600,10 @@ class Simulation {
     auto poff = a.array<PairIndex>("pair_offset", n + 1), pbyj = a.array<PairIndex>("pair_by_j", np),
          poffj = a.array<PairIndex>("pair_offset_j", n + 1);
     auto phist = a.array<History>("pair_history", np);
-    auto pf = a.array<V3>("pair_force", np), pti = a.array<V3>("pair_torque_i", np), ptj = a.array<V3>("pair_torque_j", np);
+    auto pf = a.array<V3>("pair_force", np), pti = a.array<V3>("pair_torque_i", np);
     auto pe = a.array<T>("pair_energy", np);
     auto bstate = a.array<BondState>("bond_state", nb);
-    auto bf = a.array<V3>("bond_force", nb), bti = a.array<V3>("bond_torque_i", nb), btj = a.array<V3>("bond_torque_j", nb);
+    auto bf = a.array<V3>("bond_force", nb), bti = a.array<V3>("bond_torque_i", nb);
     auto be = a.array<T>("bond_energy", nb);
     auto bhist = a.array<History>("bond_history", nb);
     auto bstep = a.array<std::uint32_t>("break_step", nb);
@@ -637,9 +635,9 @@ class Simulation {
     from_host(f_ext_, f_ext); from_host(x_ref_, x_ref); from_host(moved_, moved);
     from_host(pairs_.i, pi); from_host(pairs_.j, pj); from_host(pairs_.offset, poff); from_host(pairs_.by_j, pbyj);
     from_host(pairs_.offset_j, poffj); from_host(pair_history_, phist);
-    from_host(pair_force_, pf); from_host(pair_torque_i_, pti); from_host(pair_torque_j_, ptj); from_host(pair_energy_, pe);
+    from_host(pair_force_, pf); from_host(pair_torque_i_, pti); from_host(pair_energy_, pe);
     from_host(bond_state_, bstate); from_host(bond_force_, bf); from_host(bond_torque_i_, bti);
-    from_host(bond_torque_j_, btj); from_host(bond_energy_, be); from_host(bond_history_, bhist);
+    from_host(bond_energy_, be); from_host(bond_history_, bhist);
     from_host(break_step_, bstep); from_host(break_point_, bpoint);
     from_host(wc_offset_, woff); from_host(wc_triangle_, wtri); from_host(wc_history_, whist);
     from_host(wc_force_, wf); from_host(wc_moment_, wm); from_host(wc_torque_, wt);
@@ -838,7 +836,6 @@ class Simulation {
       bond_offset_j_ = rows.offset_j;
       bond_force_.assign(nb, V3{});
       bond_torque_i_.assign(nb, V3{});
-      bond_torque_j_.assign(nb, V3{});
       bond_energy_.assign(nb, T(0));
       bond_history_.assign(nb, History{});
       break_step_.assign(nb, 0xffffffffu);
@@ -930,7 +927,6 @@ class Simulation {
     // ContactPass writes every pair's outputs at every step.
     pair_force_.resize(np);
     pair_torque_i_.resize(np);
-    pair_torque_j_.resize(np);
     pair_energy_.resize(np);
 
     rebuild_walls();
@@ -987,14 +983,14 @@ class Simulation {
   void force_pass(T dt) {
     const auto ev = element_view();
     const detail::PairOut<T> cout{thrust::raw_pointer_cast(pair_force_.data()), thrust::raw_pointer_cast(pair_torque_i_.data()),
-                                  thrust::raw_pointer_cast(pair_torque_j_.data()), thrust::raw_pointer_cast(pair_energy_.data())};
+                                  thrust::raw_pointer_cast(pair_energy_.data())};
     launch(pairs_.size(), detail::ContactPass<Shape, Law, T>{ev, thrust::raw_pointer_cast(pairs_.i.data()),
                                                            thrust::raw_pointer_cast(pairs_.j.data()),
                                                            thrust::raw_pointer_cast(pair_history_.data()),
                                                            thrust::raw_pointer_cast(pair_table_.data()), n_materials_, cout,
                                                            dt, Law{}});
     const detail::PairOut<T> bout{thrust::raw_pointer_cast(bond_force_.data()), thrust::raw_pointer_cast(bond_torque_i_.data()),
-                                  thrust::raw_pointer_cast(bond_torque_j_.data()), thrust::raw_pointer_cast(bond_energy_.data())};
+                                  thrust::raw_pointer_cast(bond_energy_.data())};
     if constexpr (BondLaw::enabled) {
       launch(bi_.size(), detail::BondPass<BondLaw, Shape, Law, T>{
                              ev, thrust::raw_pointer_cast(bi_.data()), thrust::raw_pointer_cast(bj_.data()),
@@ -1004,9 +1000,9 @@ class Simulation {
                              n_materials_, bout, static_cast<std::uint32_t>(step_ + 1), dt, BondLaw{}, Law{}});
     }
     const detail::Rows crows{thrust::raw_pointer_cast(pairs_.offset.data()), thrust::raw_pointer_cast(pairs_.by_j.data()),
-                             thrust::raw_pointer_cast(pairs_.offset_j.data())};
+                             thrust::raw_pointer_cast(pairs_.offset_j.data()), thrust::raw_pointer_cast(pairs_.i.data())};
     const detail::Rows brows{thrust::raw_pointer_cast(bond_offset_.data()), thrust::raw_pointer_cast(bond_by_j_.data()),
-                             thrust::raw_pointer_cast(bond_offset_j_.data())};
+                             thrust::raw_pointer_cast(bond_offset_j_.data()), thrust::raw_pointer_cast(bi_.data())};
     const detail::WallView<T, History> wv{
         thrust::raw_pointer_cast(wc_offset_.data()),   thrust::raw_pointer_cast(wc_triangle_.data()),
         thrust::raw_pointer_cast(wc_history_.data()),  thrust::raw_pointer_cast(wc_force_.data()),
@@ -1058,14 +1054,14 @@ class Simulation {
   neighbor::CellIndex<Backend, T> cells_;
   neighbor::PairRows<Backend> pairs_, old_pairs_;
   vec<History> pair_history_, old_pair_history_;
-  vec<V3> pair_force_, pair_torque_i_, pair_torque_j_;
+  vec<V3> pair_force_, pair_torque_i_;
   vec<T> pair_energy_;
 
   // bonds
   vec<Index> bi_, bj_;
   vec<PairIndex> bond_offset_, bond_by_j_, bond_offset_j_;
   vec<BondState> bond_state_;
-  vec<V3> bond_force_, bond_torque_i_, bond_torque_j_;
+  vec<V3> bond_force_, bond_torque_i_;
   vec<T> bond_energy_;          // contact energy of a broken bond's pair, J (zero while intact)
   vec<History> bond_history_;   // contact history of a broken bond's pair
   vec<std::uint32_t> break_step_;
