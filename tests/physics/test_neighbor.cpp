@@ -115,11 +115,17 @@ BruteForce brute_force(const std::vector<V3>& x, const std::vector<double>& r, d
   return b;
 }
 
-/// The list equals the brute-force set: every inside pair is listed, every listed pair is inside
-/// or borderline, and no pair is listed twice.
-void check_list_equals_brute_force(const NeighborSim& sim, double skin) {
+/// The list equals the brute-force set less the pairs in `bonded` (sorted): every inside pair
+/// is listed, every listed pair is inside or borderline, and no pair is listed twice.
+template <class Sim>
+void check_list_equals_brute_force(const Sim& sim, double skin, const std::vector<Pair>& bonded = {}) {
   const auto st = sim.state();
-  const BruteForce ref = brute_force(st.x, st.radius, skin);
+  BruteForce ref = brute_force(st.x, st.radius, skin);
+  for (auto* set : {&ref.inside, &ref.borderline}) {
+    std::vector<Pair> unbonded;
+    std::set_difference(set->begin(), set->end(), bonded.begin(), bonded.end(), std::back_inserter(unbonded));
+    *set = unbonded;
+  }
   std::vector<Pair> got = sim.contact_pairs();
   for (const Pair& p : got) REQUIRE(p.first < p.second);
   std::sort(got.begin(), got.end());
@@ -154,6 +160,32 @@ std::string layout_name(Layout l) {
 }
 
 }  // namespace
+
+TEST_CASE("pair list of a bonded packing: brute force within ri + rj + skin, less the bonded pairs") {
+  // A bond's pair is the bond's (BondPass), so the contact list holds exactly the near pairs
+  // that no bond joins; the bonds are those of bond_neighbours (gap above -0.1 min(ri, rj)).
+  using BondedSim = icedem::Simulation<icedem::Policies<icedem::shapes::BondedSphere<double>,
+                                                        icedem::contact::HertzMindlin<double>,
+                                                        icedem::bonds::ParallelBond<double>,
+                                                        icedem::integrators::VelocityVerlet, ICEDEM_TEST_BACKEND>>;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    CAPTURE(seed);
+    const Config c = make_config(Layout::clustered, seed, 400, false);
+    icedem::Settings<double> s;
+    s.gravity = {0, 0, 0};
+    BondedSim sim(s);
+    Material ice = icedem::contact::sea_ice();
+    ice.restitution = 1.0;
+    const unsigned m = sim.add_material(ice);
+    for (std::size_t k = 0; k < c.x.size(); ++k) sim.add_element(c.x[k], c.r[k], m, c.v[k]);
+    REQUIRE(sim.bond_neighbours(0.1) > 100);
+    sim.initialize();
+    std::vector<Pair> bonded = sim.bond_ends();
+    std::sort(bonded.begin(), bonded.end());
+    check_list_equals_brute_force(sim, sim.settings().skin, bonded);
+    CHECK(sim.pair_count() > 100);  // pairs within the skin but beyond the bonding gap remain
+  }
+}
 
 TEST_CASE("pair list right after initialize equals brute force within ri + rj + skin") {
   // Exact set equality (contact_pairs() documents "within ri + rj + skin at the last rebuild"),

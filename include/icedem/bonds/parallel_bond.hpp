@@ -57,14 +57,15 @@ struct ParallelBond {
   }
 
   /// One step of the bond. Written for the GPU: one square root and four divisions per bond
-  /// (they are long instruction sequences in double precision; the textbook form took 17 and 6),
-  /// the failure tests multiplied through by A R > 0 and squared where that removes a root.
+  /// (long instruction sequences in double precision; the textbook form took 6 square roots
+  /// and 17 divisions), the failure tests multiplied through by A R > 0 and squared where that
+  /// removes a root.
   ICEDEM_HD BondLoad<T> update(const Params& p, const BondKinematics<T>& k, State& s, T dt) const {
     if (s.mode != BreakMode::intact) return {};
     const math::Vec3<T> d = k.xj - k.xi;
-    const T len2 = math::norm2(d);
-    const T inv_len = T(1) / std::sqrt(len2);
-    const T len = len2 * inv_len;
+    // |d| as create() measured length0 (norm), so that a bond at rest carries exactly nothing.
+    const T len = math::norm(d);
+    const T inv_len = T(1) / len;
     const math::Vec3<T> n = d * inv_len;
     // The bond centre divides the gap in proportion to the radii: c - xi = ri + (len - ri - rj)
     // ri / (ri + rj) along n, which is d ri / (ri + rj).

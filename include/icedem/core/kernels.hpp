@@ -181,6 +181,10 @@ struct BondPass {
     if (state[b].mode != bonds::BreakMode::intact) {
       break_step[b] = step;
       break_point[b] = load.point;
+      // The contact law acts from the step of the break on (a pair sheared apart while pressed
+      // together feels no gap in its load).
+      element_contact<Shape>(e, i, j, history[b], pair_table, n_materials, contact_law, dt, out, b);
+      return;
     }
     out.force[b] = load.force;
     out.torque_i[b] = math::cross(load.point - k.xi, load.force) + load.moment;
