@@ -211,3 +211,32 @@ TEST_CASE("a current set after initialize acts as one given in the settings, and
   CHECK(x.z == doctest::Approx(-1.0 + 0.1 * 200 * dt).epsilon(1e-12));
   CHECK(driven.velocity(i) == V3{0.2, 0, 0.1});
 }
+
+TEST_CASE("a drive with free heave holds the horizontal velocity and lets the element fall") {
+  // Prescribed translation with free_heave: x, y move at the set velocity whatever the forces,
+  // z follows them. In gravity alone velocity Verlet integrates the fall exactly (constant
+  // acceleration): z = z0 - g t^2 / 2, vz = -g t; x = x0 + vx t.
+  icedem::Settings<T> s;
+  s.dt = dt;
+  s.gravity = {0, 0, -g};
+  icedem::Simulation<P> sim(s);
+  const auto m = sim.add_material(of_density(500));
+  const auto a = sim.add_element({0, 0, 0}, radius, m);
+  const auto b = sim.add_element({1, 0, 0}, radius, m);
+  sim.prescribe(a, true, true, true);  // free heave
+  sim.prescribe(b, true, true);        // held in all three
+  sim.set_prescribed_velocity({0.3, -0.1, 0.7});
+  sim.initialize();
+  CHECK(sim.velocity(a) == V3{0.3, -0.1, 0});  // the set vertical component is not imposed
+  CHECK(sim.velocity(b) == V3{0.3, -0.1, 0.7});
+  sim.run(400);
+  sim.set_prescribed_velocity({-0.2, 0, 5.0});  // a new drive speed keeps the fall
+  sim.run(400);
+  const double t = 800 * dt;
+  CHECK(sim.position(a).x == doctest::Approx(0.3 * 400 * dt - 0.2 * 400 * dt).epsilon(1e-12));
+  CHECK(sim.position(a).y == doctest::Approx(-0.1 * 400 * dt).epsilon(1e-12));
+  CHECK(sim.position(a).z == doctest::Approx(-0.5 * g * t * t).epsilon(1e-10));
+  CHECK(sim.velocity(a).z == doctest::Approx(-g * t).epsilon(1e-10));
+  CHECK(sim.velocity(a).x == -0.2);
+  CHECK(sim.position(b).z == doctest::Approx(0.7 * 400 * dt + 5.0 * 400 * dt).epsilon(1e-12));
+}

@@ -24,9 +24,18 @@ namespace icedem::detail {
 
 inline constexpr int pass_blocks = ICEDEM_CUDA_PASS_BLOCKS;
 
-/// Element flags: prescribed translation keeps v, prescribed rotation keeps w.
+/// Element flags: prescribed translation keeps v, prescribed rotation keeps w; with free_heave
+/// a prescribed translation holds only the horizontal velocity (x, y) and z follows the forces.
 inline constexpr unsigned char fixed_translation = 1;
 inline constexpr unsigned char fixed_rotation = 2;
+inline constexpr unsigned char free_heave = 4;
+
+/// The force that moves an element of flags fl: all of f, none of it, or its vertical part.
+template <class T>
+ICEDEM_HD ICEDEM_INLINE math::Vec3<T> moving_force(unsigned char fl, const math::Vec3<T>& f) {
+  if (!(fl & fixed_translation)) return f;
+  return fl & free_heave ? math::Vec3<T>{T(0), T(0), f.z} : math::Vec3<T>{};
+}
 
 /// Per-element arrays every pass reads (raw views of the backend vectors).
 template <class T>
@@ -70,7 +79,7 @@ struct DriftPass {
   ICEDEM_HD void operator()(Index i) const {
     const unsigned char fl = e.flags[i];
     integrators::Motion<T> m{e.x[i], e.v[i], e.w[i]};
-    Integrator::first_half(m, fl & fixed_translation ? math::Vec3<T>{} : e.f[i],
+    Integrator::first_half(m, moving_force(fl, e.f[i]),
                            fl & fixed_rotation ? math::Vec3<T>{} : e.t[i], e.inv_mass[i], e.inv_inertia[i], dt);
     e.x[i] = m.x;
     e.v[i] = m.v;
@@ -86,7 +95,8 @@ struct SetPrescribedVelocity {
   const unsigned char* flags;
   math::Vec3<T> value;
   ICEDEM_HD void operator()(Index i) const {
-    if (flags[i] & fixed_translation) v[i] = value;
+    const unsigned char fl = flags[i];
+    if (fl & fixed_translation) v[i] = fl & free_heave ? math::Vec3<T>{value.x, value.y, v[i].z} : value;
   }
 };
 
@@ -374,7 +384,7 @@ struct ElementPass {
     e.t[i] = t;
     const unsigned char fl = e.flags[i];
     integrators::Motion<T> mo{x, v, w};
-    Integrator::second_half(mo, fl & fixed_translation ? math::Vec3<T>{} : f, fl & fixed_rotation ? math::Vec3<T>{} : t,
+    Integrator::second_half(mo, moving_force(fl, f), fl & fixed_rotation ? math::Vec3<T>{} : t,
                             e.inv_mass[i], e.inv_inertia[i], dt);
     e.v[i] = mo.v;
     e.w[i] = mo.w;

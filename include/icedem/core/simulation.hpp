@@ -206,18 +206,22 @@ class Simulation {
     h_fext_.push_back({});
     return static_cast<Index>(h_x_.size() - 1);
   }
-  /// Prescribes the element's velocity (translation) and/or spin for the whole run.
-  void prescribe(Index i, bool translation, bool rotation) {
+  /// Prescribes the element's velocity (translation) and/or spin for the whole run; with
+  /// `free_heave` a prescribed translation holds only the horizontal velocity and the element
+  /// moves vertically under its forces (a drive that pushes floating ice without holding it).
+  void prescribe(Index i, bool translation, bool rotation, bool free_heave = false) {
     require_building("prescribe");
     h_flags_.at(i) = static_cast<unsigned char>((translation ? detail::fixed_translation : 0) |
-                                                (rotation ? detail::fixed_rotation : 0));
+                                                (rotation ? detail::fixed_rotation : 0) |
+                                                (translation && free_heave ? detail::free_heave : 0));
   }
   /// Sets the velocity of every element with prescribed translation, m/s: a driven boundary
   /// that speeds up or stops. Before initialize() it sets their initial velocity.
   void set_prescribed_velocity(const V3& velocity) {
     if (!initialized_) {
       for (std::size_t k = 0; k < h_v_.size(); ++k)
-        if (h_flags_[k] & detail::fixed_translation) h_v_[k] = velocity;
+        if (h_flags_[k] & detail::fixed_translation)
+          h_v_[k] = h_flags_[k] & detail::free_heave ? V3{velocity.x, velocity.y, h_v_[k].z} : velocity;
       return;
     }
     launch(n_, detail::SetPrescribedVelocity<T>{thrust::raw_pointer_cast(v_.data()), thrust::raw_pointer_cast(flags_.data()),

@@ -60,8 +60,8 @@ void host_parallel_ranges(std::size_t n, const F& f) {
 /// HCP sheet by 2.2 (its dt 1.48x too small); with this estimate a sheet runs stably at 0.95 of
 /// the critical step and diverges at 1.05 (tests/physics/test_time_step_and_rolling.cpp).
 ///
-/// Degrees of freedom with prescribed motion (flags bit 1: translation, bit 2: rotation) are
-/// held fixed. Deterministic: the start vector comes from a fixed integer hash.
+/// Degrees of freedom with prescribed motion (flags bit 1: translation, bit 2: rotation; bit 4
+/// frees the vertical translation of a prescribed one) are held fixed. Deterministic: the start vector comes from a fixed integer hash.
 template <class BondLaw, class T>
 double bonded_max_eigenvalue(const typename BondLaw::Params& params, const std::vector<math::Vec3<T>>& x,
                              const std::vector<T>& radius, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& bonds,
@@ -78,7 +78,10 @@ double bonded_max_eigenvalue(const typename BondLaw::Params& params, const std::
 
   std::vector<V> u(n), th(n), fu(n), ft(n);
   std::vector<V> bond_force(bonds.size()), bond_moment(bonds.size()), bond_point(bonds.size());
-  auto free_t = [&](std::size_t k) { return !(flags[k] & 1u); };
+  // Free translation components of element k (1) and held ones (0).
+  auto t_mask = [&](std::size_t k) { return !(flags[k] & 1u) ? V{1, 1, 1} : (flags[k] & 4u ? V{0, 0, 1} : V{}); };
+  auto masked = [](const V& a, const V& m) { return V{a.x * m.x, a.y * m.y, a.z * m.z}; };
+  auto any_t = [&](std::size_t k) { return !(flags[k] & 1u) || (flags[k] & 4u); };
   auto free_r = [&](std::size_t k) { return !(flags[k] & 2u); };
   // Start: a fixed pseudo-random vector (splitmix64), so the result is reproducible.
   std::uint64_t seed = 0x9e3779b97f4a7c15ull;
@@ -89,7 +92,7 @@ double bonded_max_eigenvalue(const typename BondLaw::Params& params, const std::
     return double((z ^ (z >> 31)) >> 11) / double(1ull << 53) - 0.5;
   };
   for (std::size_t k = 0; k < n; ++k) {
-    u[k] = free_t(k) ? V{next(), next(), next()} : V{};
+    u[k] = any_t(k) ? masked(V{next(), next(), next()}, t_mask(k)) : V{};
     // Rotations scaled by 1/r so both parts displace the bond ends alike.
     th[k] = free_r(k) ? V{next(), next(), next()} / double(radius[k]) : V{};
   }
@@ -143,7 +146,7 @@ double bonded_max_eigenvalue(const typename BondLaw::Params& params, const std::
     }
     double uku = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      if (!free_t(k)) fu[k] = {};
+      fu[k] = masked(fu[k], t_mask(k));
       if (!free_r(k)) ft[k] = {};
       uku += math::dot(u[k], fu[k]) + math::dot(th[k], ft[k]);
       u[k] = fu[k] / double(mass[k]);

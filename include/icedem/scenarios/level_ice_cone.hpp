@@ -59,6 +59,10 @@ struct LevelIceCone {
     // shatters a small sheet: the drive and the current start from rest instead, close to the
     // cone, so contact begins slowly.
     double ramp_time = 0.5;           ///< the drift and the current rise linearly from 0 to drift_speed, s
+    // The drive: the sheet's last two rows move at the drift speed. Held rigidly (0) they also
+    // clamp the sheet vertically, a wall for flexural waves; pushed (1) they hold only the
+    // horizontal velocity and heave and turn with the ice, like the floe behind them.
+    int drive_free_heave = 0;         ///< 0 = rigid rear rows, 1 = rear rows pushed horizontally only
     // cone
     double diameter = 0.5;            ///< waterline diameter D, m
     double cone_angle = 60.0;         ///< from the horizontal, deg
@@ -104,6 +108,8 @@ struct LevelIceCone {
       v("drift_speed", drift_speed, "m/s", io::above(0.0).upto(10.0), "ice drift speed");
       v("gap", gap, "m", io::at_least(0.0), "initial gap between sheet bottom and cone face");
       v("ramp_time", ramp_time, "s", io::at_least(0.0), "drift and current rise from rest over this time (0 = start at speed)");
+      v("drive_free_heave", drive_free_heave, "-", io::at_least(0).upto(1),
+        "0 = rigid driven rear rows, 1 = rear rows pushed horizontally, free to heave and turn");
       v("diameter", diameter, "m", io::above(0.0), "cone waterline diameter D");
       v("cone_angle", cone_angle, "deg", io::above(0.0).below(90.0), "cone angle from the horizontal");
       v("neck_diameter", neck_diameter, "m", io::above(0.0), "neck diameter above the cone");
@@ -215,7 +221,7 @@ struct LevelIceCone {
     const double rear = p.sheet_length / 2 - 4 * p.radius;  // the last two rows are driven
     for (const auto& q : x) {
       const Index i = sim.add_element({q.x + x0, q.y, q.z + shift}, p.radius, m_ice, {-drift_speed_at(p, 0), 0, 0});
-      if (q.x > rear) sim.prescribe(i, true, true);
+      if (q.x > rear) sim.prescribe(i, true, p.drive_free_heave == 0, p.drive_free_heave == 1);
     }
     sim.set_bond_params({p.bond_modulus, p.stiffness_ratio, p.radius_multiplier, p.tensile_strength, p.shear_strength});
     sim.bond_neighbours(1e-6);
