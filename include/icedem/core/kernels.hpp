@@ -182,22 +182,20 @@ struct BondPass {
 
   ICEDEM_HD void operator()(PairIndex b) const {
     const Index i = bi[b], j = bj[b];
-    if (state[b].mode != bonds::BreakMode::intact) {
-      element_contact<Shape>(e, i, j, history[b], pair_table, n_materials, contact_law, dt, out, b);
-      return;
-    }
-    const bonds::BondKinematics<T> k{e.x[i], e.x[j], e.v[i], e.v[j], e.w[i], e.w[j], e.radius[i], e.radius[j]};
-    const bonds::BondLoad<T> load = law.update(params, k, state[b], dt);
-    if (state[b].mode != bonds::BreakMode::intact) {
+    if (state[b].mode == bonds::BreakMode::intact) {
+      const bonds::BondKinematics<T> k{e.x[i], e.x[j], e.v[i], e.v[j], e.w[i], e.w[j], e.radius[i], e.radius[j]};
+      const bonds::BondLoad<T> load = law.update(params, k, state[b], dt);
+      if (state[b].mode == bonds::BreakMode::intact) {
+        out.force[b] = load.force;
+        out.torque_i[b] = math::cross(load.point - k.xi, load.force) + load.moment;
+        return;
+      }
       break_step[b] = step;
       break_point[b] = load.point;
-      // The contact law acts from the step of the break on (a pair sheared apart while pressed
-      // together feels no gap in its load).
-      element_contact<Shape>(e, i, j, history[b], pair_table, n_materials, contact_law, dt, out, b);
-      return;
     }
-    out.force[b] = load.force;
-    out.torque_i[b] = math::cross(load.point - k.xi, load.force) + load.moment;
+    // Broken, now or before: the contact law acts from the step of the break on (a pair sheared
+    // apart while pressed together feels no gap in its load). One call site, one inlined copy.
+    element_contact<Shape>(e, i, j, history[b], pair_table, n_materials, contact_law, dt, out, b);
   }
 };
 
