@@ -20,7 +20,8 @@ mkdir -p "$out" "$runs"
 build=build-gpu
 log() { echo "== $*" | tee -a "$out/batch.log"; }
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | tee -a "$out/batch.log"
-git rev-parse --short HEAD 2>/dev/null | sed 's/^/commit /' | tee -a "$out/batch.log"
+# The device copy's .git can lag its tree (seen: the session's base commit); "-dirty" flags that.
+git describe --always --dirty 2>/dev/null | sed "s/^/commit /" | tee -a "$out/batch.log"
 targets=${TARGETS:-"level_ice_cone_cuda size_effect_study_cuda bonded_slab_cuda"}
 t0=$(date +%s)
 cmake -S . -B $build -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90 -DICEDEM_BUILD_TESTS=ON \

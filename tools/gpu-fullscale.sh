@@ -21,7 +21,8 @@ logs=out/fullscale-logs  # packed into the tarball: only 8 files come back from 
 mkdir -p "$out" "$logs"
 log() { echo "== $*" | tee -a "$out/fullscale.log"; }
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | tee -a "$out/fullscale.log"
-git rev-parse --short HEAD 2>/dev/null | sed 's/^/commit /' | tee -a "$out/fullscale.log"
+# The device copy's .git can lag its tree (seen: the session's base commit); "-dirty" flags that.
+git describe --always --dirty 2>/dev/null | sed "s/^/commit /" | tee -a "$out/fullscale.log"
 if [ "$phase" = start ]; then
   build() {  # build <dir> <source> <blocks> <targets...>
     local dir=$1 src=$2 b=$3; shift 3
