@@ -485,3 +485,50 @@ TEST_CASE("parallel bond: the pair of a broken bond touches through the contact 
     CHECK(sim.energies().bond == 0.0);
   }
 }
+
+TEST_CASE("parallel bond: a dashpot damps the pair's axial and twisting vibrations at its damping ratio") {
+  // Two free spheres, one bond. Opposite axial velocities ring the normal mode alone: the
+  // stretch u obeys m* u'' + c_n u' + kn A u = 0 with m* = m/2 and c_n = 2 zeta sqrt(kn A m*),
+  // a damped oscillator of ratio zeta (Clough & Penzien, Dynamics of Structures, ch. 2). Opposite
+  // spins about the axis ring the twist mode alone (I* = I/2, k = ks J). The logarithmic
+  // decrement delta of successive maxima gives zeta = delta / sqrt(4 pi^2 + delta^2).
+  const double zeta = 0.08;
+  for (const bool twist : {false, true}) {
+    CAPTURE(twist);
+    icedem::Settings<double> s;
+    s.gravity = {0, 0, 0};
+    s.dt_safety = 0.02;  // about 150 steps a period: the decrement free of discretisation error
+    Sim sim(s);
+    const auto ice = sim.add_material(bond_test_ice());
+    const double v = 1e-3, w = 1e-2;
+    const auto a = sim.add_element({0, 0, 0}, r, ice, twist ? V3{} : V3{-v, 0, 0}, twist ? V3{-w, 0, 0} : V3{});
+    const auto b = sim.add_element({L0, 0, 0}, r, ice, twist ? V3{} : V3{v, 0, 0}, twist ? V3{w, 0, 0} : V3{});
+    sim.set_bond_params({.modulus = E_b,
+                         .stiffness_ratio = ratio,
+                         .tensile_strength = unbreakable,
+                         .shear_strength = unbreakable,
+                         .damping_normal = twist ? 0.0 : zeta,
+                         .damping_twist = twist ? zeta : 0.0});
+    sim.add_bond(a, b);
+    sim.initialize();
+    auto coordinate = [&] {
+      if (!twist) return sim.position(b).x - sim.position(a).x - L0;
+      return sim.bond_states()[0].moment.x;  // the twisting couple follows the relative twist
+    };
+    std::vector<double> peaks;
+    double q2 = 0, q1 = coordinate();
+    while (peaks.size() < 6) {
+      sim.step();
+      const double q = coordinate();
+      if (q1 > q2 && q1 >= q && q1 > 0) peaks.push_back(q1);
+      q2 = q1;
+      q1 = q;
+    }
+    const double delta = std::log(peaks[1] / peaks[5]) / 4;
+    const double measured = delta / std::sqrt(4 * pi * pi + delta * delta);
+    MESSAGE((twist ? "twist" : "axial") << " mode: damping ratio " << measured << " (configured " << zeta << ")");
+    CHECK(measured == doctest::Approx(zeta).epsilon(0.01));
+    // Strength is compared with the elastic load only: the dashpot's force is not in State.
+    CHECK(sim.bond_states()[0].mode == BreakMode::intact);
+  }
+}

@@ -106,6 +106,69 @@ TEST_CASE("time step: a bonded HCP sheet is stable just below the critical step 
   CHECK(at > 1e3);
 }
 
+TEST_CASE("time step: bond dashpots shorten the critical step to 2 (sqrt(1 + zeta^2) - zeta) / omega_max") {
+  // Explicit central differences (and velocity Verlet with half-step velocities in the
+  // dashpots) are stable for omega dt <= 2 (sqrt(1 + zeta^2) - zeta) (Hughes 1987, sec. 9.1).
+  // Dashpots with one c / k = beta in all four modes of every bond are Rayleigh damping
+  // C = beta K, so the top mode has zeta = beta omega_max / 2. The sheet of the test above with
+  // beta = 1 / omega_max (zeta = 0.5: the step shrinks to 0.62 of the undamped one) loses
+  // energy at 0.95 of the damped critical step. (That the limit itself is sharp for this
+  // scheme was checked by iterating it on one damped oscillator: core/stability.hpp.)
+  const double r = 0.02, rho = contact::sea_ice().density, eb = 1.44e8;
+  const double mass = rho * 4.0 / 3.0 * math::pi<double> * r * r * r, m_red = mass / 2, i_red = 0.4 * mass * r * r / 2;
+  const double kn = eb * math::pi<double> * r * r / (2 * r), ks = kn / 2.5;
+  auto sheet = [&](double beta, double safety) {
+    Settings<T> s;
+    s.gravity = {0, 0, 0};
+    s.dt_safety = safety;
+    Simulation<Bonded> sim(s);
+    contact::Material ice = contact::sea_ice();
+    ice.restitution = 1.0;
+    const unsigned m = sim.add_material(ice);
+    std::uint32_t state = 12345u;
+    auto u = [&state] {
+      state = state * 1664525u + 1013904223u;
+      return double(state) / 4294967296.0 - 0.5;
+    };
+    for (const auto& q : scenarios::hcp_packing({0.3, 0.3, 0.15, 0.02}))
+      sim.add_element({q.x, q.y, q.z}, r, m, {1e-4 * u(), 1e-4 * u(), 1e-4 * u()}, {0.01 * u(), 0.01 * u(), 0.01 * u()});
+    auto zeta = [&](double k, double mm) { return 0.5 * beta * std::sqrt(k / mm); };
+    sim.set_bond_params({.modulus = eb,
+                         .tensile_strength = 1e15,
+                         .shear_strength = 1e15,
+                         .damping_normal = zeta(kn, m_red),
+                         .damping_shear = zeta(ks, m_red),
+                         .damping_twist = zeta(ks * r * r / 2, i_red),
+                         .damping_bending = zeta(kn * r * r / 4, i_red)});
+    sim.bond_neighbours(1e-6);
+    sim.initialize();
+    return sim;
+  };
+  const double omega = 2 / sheet(0, 1).critical_time_step();
+  const double beta = 1 / omega;
+  auto growth = [&](double safety) {
+    auto sim = sheet(beta, safety);
+    auto energy = [&sim] {
+      const auto e = sim.energies();
+      return e.kinetic_translation + e.kinetic_rotation + e.bond;
+    };
+    const double e0 = energy();
+    double e_max = e0;
+    for (int k = 0; k < 3000; ++k) {
+      sim.step();
+      if (k % 50 == 49) e_max = std::max(e_max, energy());
+    }
+    return std::pair{e_max / e0, sim.critical_time_step()};
+  };
+  const auto [below, crit] = growth(0.95);
+  MESSAGE("undamped critical step " << 2 / omega << " s, damped " << crit << " s (formula "
+                                    << 2 / omega * (std::sqrt(1.25) - 0.5) << " s); max E / E0 at 0.95: " << below);
+  CHECK(crit == doctest::Approx(2 / omega * (std::sqrt(1.25) - 0.5)).epsilon(1e-9));
+  CHECK(crit < 0.7 * 2 / omega);
+  // Damped and stable, the energy only falls (e_max stays the starting value).
+  CHECK(below <= 1.0);
+}
+
 TEST_CASE("time step: a given step above the critical one is refused with the reason and range") {
   Settings<T> s;
   s.gravity = {0, 0, 0};

@@ -16,6 +16,9 @@ struct BondKinematics {
   math::Vec3<T> vi, vj;  ///< velocities, m/s
   math::Vec3<T> wi, wj;  ///< angular velocities, rad/s
   T ri, rj;              ///< radii, m
+  /// Masses (kg) and moments of inertia (kg m^2), for laws with dashpots; zero when the law
+  /// says it needs none (damped(params) false), so an undamped bond reads no more than before.
+  T mi = T(0), mj = T(0), ii = T(0), ij = T(0);
 };
 
 /// Load on side i (j receives the opposite force, the opposite moment and its own arm).

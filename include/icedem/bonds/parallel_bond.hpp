@@ -28,6 +28,18 @@ struct ParallelBond {
     T radius_multiplier = T(1);   ///< lambda, -
     T tensile_strength = T(1e6);  ///< Pa
     T shear_strength = T(1e6);    ///< Pa
+    /// Dashpots in parallel with the bond's springs, as critical damping ratios of the bonded
+    /// pair's mode: c = 2 zeta sqrt(k m*) with m* the reduced mass (normal, shear) or reduced
+    /// moment of inertia (twist, bending) and k the bond's stiffness in that mode (Kelvin-Voigt
+    /// bonds; Potyondy & Cundall 2004 sec. 2 use the same ratio per direction on the contact).
+    /// Their force is viscous and is not part of the stresses of eq. (1): strength is compared
+    /// with the elastic load. A damping proportional to stiffness damps a mode of frequency w
+    /// by zeta w / w_pair: it calms the sheet's lattice vibrations and leaves its flexural
+    /// waves (far below w_pair) nearly alone. [0, 1) each.
+    T damping_normal = T(0);
+    T damping_shear = T(0);
+    T damping_twist = T(0);
+    T damping_bending = T(0);
   };
 
   /// Per-bond state: geometry at creation and the incremental loads, SI.
@@ -39,6 +51,28 @@ struct ParallelBond {
     math::Vec3<T> moment;        ///< N m, twisting + bending couple on i
     BreakMode mode = BreakMode::intact;
   };
+
+  /// Whether the law needs the elements' masses (BondKinematics::mi .. ij): any dashpot on.
+  ICEDEM_HD static bool damped(const Params& p) {
+    return p.damping_normal > T(0) || p.damping_shear > T(0) || p.damping_twist > T(0) || p.damping_bending > T(0);
+  }
+
+  /// Stiffness-proportional damping of the bond's modes: the largest c / k over the four, s.
+  /// A network of such bonds damps its mode of frequency w at about beta w / 2 (Rayleigh
+  /// damping C = beta K), which sets the explicit step's damped limit (core/stability.hpp).
+  ICEDEM_HD static T damping_beta(const Params& p, const State& s, T mi, T mj, T ii, T ij) {
+    if (!damped(p)) return T(0);
+    const T r2 = s.radius * s.radius, a = math::pi<T> * r2;
+    const T kn_a = p.modulus * a / s.length0, ks_a = kn_a / p.stiffness_ratio;
+    const T m = mi * mj / (mi + mj), in = ii * ij / (ii + ij);
+    // c / k = 2 zeta sqrt(m* / k) for each mode.
+    const T b[4] = {T(2) * p.damping_normal * std::sqrt(m / kn_a), T(2) * p.damping_shear * std::sqrt(m / ks_a),
+                    T(2) * p.damping_twist * std::sqrt(in / (ks_a * r2 * T(0.5))),
+                    T(2) * p.damping_bending * std::sqrt(in / (kn_a * r2 * T(0.25)))};
+    T beta = T(0);
+    for (const T v : b) beta = v > beta ? v : beta;
+    return beta;
+  }
 
   ICEDEM_HD static T area(T r) { return math::pi<T> * r * r; }
   ICEDEM_HD static T inertia(T r) { return math::pi<T> * r * r * r * r / T(4); }
@@ -112,7 +146,21 @@ struct ParallelBond {
       s.moment = {};
       return {{}, {}, k.xi + arm_i};
     }
-    return {fn * n + s.shear_force, s.moment, k.xi + arm_i};
+    if (!damped(p)) return {fn * n + s.shear_force, s.moment, k.xi + arm_i};
+    // Dashpots on the relative motion at the bond centre: two square roots per bond, the other
+    // modes scaled from them (ks = kn / ratio; twist k = ks_a r^2 / 2, bending kn_a r^2 / 4).
+    const T m_red = k.mi * k.mj / (k.mi + k.mj), i_red = k.ii * k.ij / (k.ii + k.ij);
+    const T root_t = std::sqrt(kn_a * m_red), root_r = std::sqrt(kn_a * r2 * i_red);
+    const T inv_ratio = T(1) / std::sqrt(p.stiffness_ratio);
+    const T c_n = T(2) * p.damping_normal * root_t, c_s = T(2) * p.damping_shear * root_t * inv_ratio;
+    const T c_t = T(2) * p.damping_twist * root_r * inv_ratio * T(0.7071067811865476);  // sqrt(1/2)
+    const T c_b = p.damping_bending * root_r;                                          // 2 sqrt(1/4)
+    const T vn = math::dot(vrel, n);
+    const math::Vec3<T> dw = k.wj - k.wi;
+    const T dwn = math::dot(dw, n);
+    const math::Vec3<T> f_damp = (c_n * vn) * n + c_s * (vrel - vn * n);
+    const math::Vec3<T> m_damp = (c_t * dwn) * n + c_b * (dw - dwn * n);
+    return {fn * n + s.shear_force + f_damp, s.moment + m_damp, k.xi + arm_i};
   }
 
   /// Elastic energy held by the bond, J.

@@ -183,7 +183,13 @@ struct BondPass {
   ICEDEM_HD void operator()(PairIndex b) const {
     const Index i = bi[b], j = bj[b];
     if (state[b].mode == bonds::BreakMode::intact) {
-      const bonds::BondKinematics<T> k{e.x[i], e.x[j], e.v[i], e.v[j], e.w[i], e.w[j], e.radius[i], e.radius[j]};
+      bonds::BondKinematics<T> k{e.x[i], e.x[j], e.v[i], e.v[j], e.w[i], e.w[j], e.radius[i], e.radius[j]};
+      if (BondLaw::damped(params)) {
+        k.mi = e.mass[i];
+        k.mj = e.mass[j];
+        k.ii = T(1) / e.inv_inertia[i];
+        k.ij = T(1) / e.inv_inertia[j];
+      }
       const bonds::BondLoad<T> load = law.update(params, k, state[b], dt);
       if (state[b].mode == bonds::BreakMode::intact) {
         out.force[b] = load.force;
@@ -319,8 +325,8 @@ struct WallPass {
 };
 
 /// Gathers every force on an element in a fixed order (external force and gravity, pairs by i,
-/// pairs by j, bonds by i, bonds by j, wall rows, water), applies local damping and finishes
-/// the step.
+/// pairs by j, bonds by i, bonds by j, wall rows, water, absorbing bands), applies local
+/// damping and finishes the step.
 template <class Integrator, class T>
 struct ElementPass {
   static constexpr int cuda_min_blocks = pass_blocks;
@@ -330,9 +336,11 @@ struct ElementPass {
   Rows bonds;
   PairOut<T> bond_out;
   bool has_bonds;
+  const std::uint32_t* bond_break_step;      // step of each bond's break (all ones: intact)
   const PairIndex* wall_offset;              // wall-contact rows by element
   const math::Vec3<T>* wall_force;           // on the wall: the element feels the opposite
   const math::Vec3<T>* wall_element_torque;  // on the element
+  const WaterCell<T>* water_cell;            // per element; null when no element has one
   Water<T> water;
   math::Vec3<T> gravity;
   T local_damping;
@@ -354,6 +362,22 @@ struct ElementPass {
     }
   }
 
+  /// Share of element i's bonds that have broken: how much of it faces open water (1 for an
+  /// element that never had a bond).
+  ICEDEM_HD T exposure(Index i) const {
+    if (!has_bonds) return T(1);
+    unsigned total = 0, broken = 0;
+    for (PairIndex q = bonds.offset[i]; q < bonds.offset[i + 1]; ++q) {
+      ++total;
+      broken += bond_break_step[q] != 0xffffffffu;
+    }
+    for (PairIndex q = bonds.offset_j[i]; q < bonds.offset_j[i + 1]; ++q) {
+      ++total;
+      broken += bond_break_step[bonds.by_j[q]] != 0xffffffffu;
+    }
+    return total > 0 ? T(broken) / T(total) : T(1);
+  }
+
   ICEDEM_HD void operator()(Index i) const {
     const math::Vec3<T> x = e.x[i], v = e.v[i], w = e.w[i];
     const T r = e.radius[i], m = e.mass[i];
@@ -365,18 +389,41 @@ struct ElementPass {
       t += wall_element_torque[q];
     }
 
-    const WaterLoad<T> wl = water_load(water, -gravity.z, x, v, w, r);
-    f += wl.force;
-    t += wl.moment;
+    T heave_factor = T(1);
+    bool wet = false;
+    if (water.enabled) {
+      const WaterCell<T> cell = water_cell ? water_cell[i] : WaterCell<T>{};
+      WaterLoad<T> wl;
+      if (cell.area > T(0)) {
+        const bool drags = water.drag_coefficient > T(0) || water.moment_coefficient > T(0);
+        wl = water_load(water, -gravity.z, x, v, w, r, m, cell, drags ? exposure(i) : T(0));
+        wet = submerged_depth(cell, x.z, water.level) > T(0);
+      } else {
+        wl = water_load(water, -gravity.z, x, v, w, r);
+        wet = submerged_volume(x.z, r, water.level) > T(0);
+      }
+      f += wl.force;
+      t += wl.moment;
+      heave_factor = wl.heave_factor;
+      if (wet) {
+        const T rate = water.sponge.damping_rate(x);
+        if (rate > T(0)) f -= (v - water.current) * (m * rate);
+      }
+    }
 
     if (local_damping > T(0)) {
       // Cundall's non-viscous local damping: each component reduced by alpha |F| against the
-      // velocity (Potyondy & Cundall 2004, eq. 8); quasi-static loading of specimens.
+      // velocity (Potyondy & Cundall 2004, eq. 8), here the velocity relative to the water's
+      // current, so that a drifting floe is damped in its own frame and not dragged to rest.
+      const math::Vec3<T> u = water.enabled ? v - water.current : v;
       for (int k = 0; k < 3; ++k) {
-        f[k] -= local_damping * std::abs(f[k]) * (v[k] > T(0) ? T(1) : (v[k] < T(0) ? T(-1) : T(0)));
+        f[k] -= local_damping * std::abs(f[k]) * (u[k] > T(0) ? T(1) : (u[k] < T(0) ? T(-1) : T(0)));
         t[k] -= local_damping * std::abs(t[k]) * (w[k] > T(0) ? T(1) : (w[k] < T(0) ? T(-1) : T(0)));
       }
     }
+    // The added mass of the water moves with the element vertically: the force that
+    // accelerates the element's own mass is m / (m + m_a) of the vertical force.
+    f.z *= heave_factor;
 
     e.f[i] = f;
     e.t[i] = t;

@@ -230,6 +230,19 @@ class Simulation {
   /// Changes the water current, m/s, from the next step on (a current that builds up).
   void set_water_current(const V3& current) { settings_.water.current = current; }
 
+  /// Makes element i a cell of a floating sheet for the water law (core/water.hpp: buoyancy by
+  /// plan area over its column, skin friction, form drag where exposed, heave added mass);
+  /// without one an element floats as a free sphere.
+  void set_water_cell(Index i, const WaterCell<T>& cell) {
+    require_building("set_water_cell");
+    if (!(cell.area > T(0)) || !(cell.height > T(0)) || !(cell.below >= T(0) && cell.below <= cell.height))
+      throw std::invalid_argument("water cell of element " + std::to_string(i) + ": area = " + std::to_string(cell.area) +
+                                  " m^2 must be in (0, inf), height = " + std::to_string(cell.height) +
+                                  " m in (0, inf) and below = " + std::to_string(cell.below) + " m in [0, height]");
+    if (h_cell_.size() < h_x_.size()) h_cell_.resize(h_x_.size());
+    h_cell_.at(i) = cell;
+  }
+
   /// Constant external force on an element, N (tip loads, pressure).
   void set_external_force(Index i, const V3& f) {
     if (initialized_) {
@@ -242,6 +255,16 @@ class Simulation {
   /// Sets the bond law parameters (before bonds are created).
   void set_bond_params(const BondParams& p) {
     require_building("set_bond_params");
+    if constexpr (requires { p.damping_normal; }) {
+      const std::pair<const char*, T> ratios[] = {{"damping_normal", p.damping_normal},
+                                                  {"damping_shear", p.damping_shear},
+                                                  {"damping_twist", p.damping_twist},
+                                                  {"damping_bending", p.damping_bending}};
+      for (const auto& [key, v] : ratios)
+        if (!(v >= T(0) && v < T(1)))
+          throw std::invalid_argument("bond " + std::string(key) + " = " + std::to_string(v) +
+                                      " is outside the allowed range [0, 1) (a critical damping ratio)");
+    }
     bond_params_ = p;
   }
   /// Bonds i and j at their current distance.
@@ -346,6 +369,10 @@ class Simulation {
     inv_inertia_ = inv_inertia;
     material_ = h_mat_;
     flags_ = h_flags_;
+    if (!h_cell_.empty()) {
+      h_cell_.resize(n_);
+      water_cell_ = h_cell_;
+    }
     x_ref_ = x_;
 
     upload_bonds();
@@ -677,6 +704,12 @@ class Simulation {
     mix_value(settings_.water.density);
     mix_value(settings_.water.drag_coefficient);
     mix_value(settings_.water.moment_coefficient);
+    mix_value(settings_.water.skin_friction);
+    mix_value(settings_.water.added_mass_length);
+    const auto& sp = settings_.water.sponge;  // field by field: the struct has padding
+    for (const T v : {sp.width, sp.rate, sp.x_lo, sp.x_hi, sp.y_lo, sp.y_hi}) mix_value(v);
+    mix_value(sp.edges);
+    mix_all(water_cell_);
     mix_all(pair_table_);  // every material pair's law constants (PairMaterial: scalars only)
     if constexpr (BondLaw::enabled) mix_value(bond_params_);  // ParallelBond::Params: scalars only
     mix_all(wall_motion_);
@@ -735,6 +768,16 @@ class Simulation {
       need(settings_.water.density > 0, "water.density", "(0, inf) kg/m^3", settings_.water.density);
       need(settings_.water.drag_coefficient >= 0, "water.drag_coefficient", "[0, inf)", settings_.water.drag_coefficient);
       need(settings_.water.moment_coefficient >= 0, "water.moment_coefficient", "[0, inf)", settings_.water.moment_coefficient);
+      need(settings_.water.skin_friction >= 0 && settings_.water.skin_friction < 1, "water.skin_friction", "[0, 1)",
+           settings_.water.skin_friction);
+      need(settings_.water.added_mass_length >= 0, "water.added_mass_length", "[0, inf) m", settings_.water.added_mass_length);
+      const auto& sp = settings_.water.sponge;
+      need(sp.width >= 0, "water.sponge.width", "[0, inf) m", sp.width);
+      need(sp.rate >= 0, "water.sponge.rate", "[0, inf) 1/s", sp.rate);
+      if (sp.width > 0 && sp.edges != 0u) {
+        need(sp.x_hi > sp.x_lo, "water.sponge.x_hi", "(x_lo, inf) m", sp.x_hi);
+        need(sp.y_hi > sp.y_lo, "water.sponge.y_hi", "(y_lo, inf) m", sp.y_hi);
+      }
     }
   }
 
@@ -790,10 +833,24 @@ class Simulation {
     if constexpr (BondLaw::enabled) {
       const double lambda = detail::bonded_max_eigenvalue<BondLaw>(bond_params_, h_x_, h_r_, h_bonds_, mass,
                                                                    inv_inertia, h_flags_);
-      if (lambda > 0 && 2 / std::sqrt(lambda) < crit) {
-        crit = 2 / std::sqrt(lambda);
+      // Bond dashpots damp the network's modes about in proportion to their frequency
+      // (C = beta K): the top mode, at omega_max, has zeta = beta omega_max / 2.
+      double beta = 0;
+      if constexpr (requires { BondLaw::damping_beta(bond_params_, BondState{}, T(1), T(1), T(1), T(1)); }) {
+        if (BondLaw::damped(bond_params_))
+          for (const auto& [i, j] : h_bonds_) {
+            const BondState st = BondLaw::create(bond_params_, h_x_[i], h_x_[j], h_r_[i], h_r_[j]);
+            beta = std::max(beta, double(BondLaw::damping_beta(bond_params_, st, mass[i], mass[j], T(1) / inv_inertia[i],
+                                                              T(1) / inv_inertia[j])));
+          }
+      }
+      const double omega = std::sqrt(lambda), zeta = 0.5 * beta * omega;
+      if (lambda > 0 && detail::damped_critical_step(omega, zeta) < crit) {
+        crit = detail::damped_critical_step(omega, zeta);
         std::ostringstream msg;
-        msg << "bonded network (highest natural frequency " << std::sqrt(lambda) / (2 * math::pi<double>) << " Hz)";
+        msg << "bonded network (highest natural frequency " << omega / (2 * math::pi<double>) << " Hz";
+        if (zeta > 0) msg << ", damping ratio " << zeta << " from the bond dashpots";
+        msg << ")";
         limit = msg.str();
       }
     }
@@ -810,6 +867,15 @@ class Simulation {
       dt_ = settings_.dt;
     } else {
       dt_ = settings_.dt_safety * dt_critical_;
+    }
+    // An absorbing band damps at a rate gamma explicitly: a velocity kept by e^(-gamma dt) per
+    // step needs gamma dt well below 1 (at 2 the damped update overshoots and grows).
+    const auto& sp = settings_.water.sponge;
+    if (settings_.water.enabled && sp.width > T(0) && sp.edges != 0u && sp.rate * dt_ > T(0.5)) {
+      std::ostringstream msg;
+      msg << "setting water.sponge.rate = " << sp.rate << " 1/s is too high for the time step " << dt_
+          << " s: allowed range [0, " << T(0.5) / dt_ << "] 1/s (rate x dt <= 0.5)";
+      throw std::invalid_argument(msg.str());
     }
   }
 
@@ -1017,9 +1083,21 @@ class Simulation {
       launch(n_, detail::WallPass<Shape, Law, T>{ev, wv, thrust::raw_pointer_cast(pair_table_.data()), n_materials_, time_,
                                                  dt, Law{}});
     }
-    launch(n_, detail::ElementPass<Integrator, T>{ev, crows, cout, brows, bout, BondLaw::enabled, wv.offset,
-                                                  wv.wall_force, wv.element_torque, settings_.water, settings_.gravity,
-                                                  settings_.local_damping, dt});
+    launch(n_, detail::ElementPass<Integrator, T>{ev,
+                                                  crows,
+                                                  cout,
+                                                  brows,
+                                                  bout,
+                                                  BondLaw::enabled,
+                                                  thrust::raw_pointer_cast(break_step_.data()),
+                                                  wv.offset,
+                                                  wv.wall_force,
+                                                  wv.element_torque,
+                                                  water_cell_.empty() ? nullptr : thrust::raw_pointer_cast(water_cell_.data()),
+                                                  settings_.water,
+                                                  settings_.gravity,
+                                                  settings_.local_damping,
+                                                  dt});
   }
 
   Settings<T> settings_;
@@ -1032,6 +1110,7 @@ class Simulation {
   std::vector<T> h_r_;
   std::vector<unsigned> h_mat_;
   std::vector<unsigned char> h_flags_;
+  std::vector<WaterCell<T>> h_cell_;  // empty: no element is a sheet cell
   std::vector<std::pair<Index, Index>> h_bonds_;
   std::vector<Triangle<T>> h_tri_;
   std::vector<unsigned> h_tri_wall_;
@@ -1051,6 +1130,7 @@ class Simulation {
   vec<T> radius_, mass_, inv_mass_, inv_inertia_;
   vec<unsigned> material_;
   vec<unsigned char> flags_;
+  vec<WaterCell<T>> water_cell_;  // empty unless some element is a sheet cell
   vec<contact::PairMaterial<T>> pair_table_;
   unsigned n_materials_ = 0;
 

@@ -74,6 +74,10 @@ double bonded_max_eigenvalue(const typename BondLaw::Params& params, const std::
   typename BondLaw::Params elastic = params;
   elastic.tensile_strength = std::numeric_limits<T>::max();
   elastic.shear_strength = std::numeric_limits<T>::max();
+  // K alone: the virtual velocities below are displacement directions, not motion.
+  if constexpr (requires { elastic.damping_normal; }) {
+    elastic.damping_normal = elastic.damping_shear = elastic.damping_twist = elastic.damping_bending = T(0);
+  }
   const BondLaw law{};
 
   std::vector<V> u(n), th(n), fu(n), ft(n);
@@ -159,6 +163,14 @@ double bonded_max_eigenvalue(const typename BondLaw::Params& params, const std::
     }
   }
   return lambda;
+}
+
+/// Critical step of velocity Verlet for an undamped frequency omega (rad/s) whose mode has the
+/// damping ratio zeta: omega dt <= 2 (sqrt(1 + zeta^2) - zeta), the central-difference limit
+/// (Hughes 1987, The Finite Element Method, sec. 9.1; the half-step velocities that our passes
+/// feed to velocity-dependent forces give the same limit, checked by iterating the scheme).
+inline double damped_critical_step(double omega, double zeta) {
+  return 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 
 }  // namespace icedem::detail

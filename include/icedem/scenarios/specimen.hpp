@@ -23,7 +23,8 @@ namespace icedem::scenarios {
 
 /// How the spheres of a specimen are placed and bonded.
 struct PackingParams {
-  std::string packing = "hcp";   ///< "hcp" (equal spheres) or "random" (dense, with a size spread)
+  std::string packing = "hcp";   ///< "hcp" (equal spheres), "jittered" (HCP displaced at random) or "random" (dense, with a size spread)
+  double jitter = 0.1;           ///< jittered: largest displacement / r; the spheres shrink to r (1 - jitter), -
   double size_spread = 0.2;      ///< random: radii uniform in [r (1 - s), r (1 + s)], r = D / 2, -
   double solid_fraction = 0.55;  ///< random: target sphere volume / box volume, -
   int seed = 1;                  ///< random: seed of the deterministic generator (std::mt19937_64)
@@ -32,7 +33,9 @@ struct PackingParams {
 
   template <class V>
   void describe(V& v) {
-    v("packing", packing, "", io::one_of({"hcp", "random"}), "sphere packing: hcp or random (dense, size spread)");
+    v("packing", packing, "", io::one_of({"hcp", "jittered", "random"}),
+      "sphere packing: hcp, jittered (HCP displaced at random) or random (dense, size spread)");
+    v("jitter", jitter, "-", io::at_least(0.0).upto(0.15), "jittered: largest displacement / lattice radius");
     v("size_spread", size_spread, "-", io::at_least(0.0).below(0.5), "random: relative half-width of the radius spread");
     v("solid_fraction", solid_fraction, "-", io::above(0.2).upto(0.62), "random: target solid fraction in the box");
     v("seed", seed, "-", io::range(0, 2147483647), "random: generator seed");
@@ -87,6 +90,7 @@ struct Specimen {
   std::string method;                 ///< how the packing was made, one line
   int sweeps = 0;                     ///< random: relaxation sweeps used
   double max_overlap = 0;             ///< random: largest remaining overlap / smaller radius, -
+  double bond_gap = 0;                ///< extra gap / smaller radius that bonding must bridge (jittered lattice), -
 
   [[nodiscard]] std::size_t size() const { return x.size(); }
   /// Extent of the spheres themselves (centres +- radius), m.
@@ -264,18 +268,49 @@ inline double relax_sweep(std::vector<math::Vec3<double>>& x, const std::vector<
   return out;
 }
 
-/// The specimen of packing p in the box [lo, lo + size] for spheres of (mean) diameter D.
+/// HCP lattice of spacing D with every sphere displaced by a random vector, uniform in the ball of
+/// radius jitter D/2, and shrunk to the radius (1 - jitter) D/2 so that no two overlap (a
+/// bonded pair that overlapped would spring apart when its bond breaks). The bond network keeps
+/// the lattice's neighbours, but its bond lengths and directions vary by up to about 2 jitter,
+/// so no row of bonds is a straight plane of equal bonds for a crack to run along. Deterministic
+/// for a seed (mt19937_64, rejection sampling in the unit cube).
+[[nodiscard]] inline Specimen jittered_specimen(const math::Vec3<double>& lo, const math::Vec3<double>& size,
+                                                double diameter, const PackingParams& p) {
+  if (!(p.jitter >= 0 && p.jitter <= 0.15))
+    throw std::invalid_argument("jitter = " + std::to_string(p.jitter) + " is outside [0, 0.15]");
+  Specimen s = hcp_specimen(lo, size, diameter);
+  const double r = diameter / 2, amp = p.jitter * r;
+  std::mt19937_64 gen(static_cast<std::uint64_t>(p.seed));
+  for (auto& x : s.x) {
+    math::Vec3<double> d;
+    do {
+      d = {2 * detail::uniform01(gen) - 1, 2 * detail::uniform01(gen) - 1, 2 * detail::uniform01(gen) - 1};
+    } while (math::norm2(d) > 1);
+    x += d * amp;
+  }
+  for (auto& ri : s.radius) ri = r * (1 - p.jitter);
+  // Lattice neighbours lie 2r apart; displaced, their gap is at most 2r (1 + jitter) - 2r (1 - jitter).
+  s.bond_gap = 4 * p.jitter / (1 - p.jitter);
+  s.solid_fraction *= std::pow(1 - p.jitter, 3);
+  s.method = "hexagonal close packing of spacing D, each sphere displaced at random by up to " + std::to_string(p.jitter) +
+             " D/2 and shrunk to diameter D (1 - " + std::to_string(p.jitter) + ")";
+  return s;
+}
+
+/// The specimen of packing p in the box [lo, lo + size] for spheres of (mean) diameter D (for
+/// the jittered lattice: its spacing).
 [[nodiscard]] inline Specimen make_specimen(const math::Vec3<double>& lo, const math::Vec3<double>& size, double diameter,
                                             const PackingParams& p) {
   if (p.packing == "hcp") return hcp_specimen(lo, size, diameter);
+  if (p.packing == "jittered") return jittered_specimen(lo, size, diameter, p);
   if (p.packing == "random") return random_specimen(lo, size, diameter, p);
-  throw std::invalid_argument("packing = " + p.packing + " is not one of {hcp, random}");
+  throw std::invalid_argument("packing = " + p.packing + " is not one of {hcp, jittered, random}");
 }
 
 /// Number of spheres make_specimen would place, without placing them (random packings: the
 /// count follows from the target solid fraction alone), for budgets such as max_particles.
 [[nodiscard]] inline std::size_t predicted_size(const math::Vec3<double>& size, double diameter, const PackingParams& p) {
-  if (p.packing == "hcp") return hcp_specimen({}, size, diameter).size();
+  if (p.packing == "hcp" || p.packing == "jittered") return hcp_specimen({}, size, diameter).size();
   const double r0 = diameter / 2, s = p.size_spread;
   return static_cast<std::size_t>(
       std::llround(p.solid_fraction * size.x * size.y * size.z / (detail::sphere_volume(r0) * (1 + s * s))));
@@ -289,8 +324,8 @@ struct AtRest {
 /// Adds the specimen's spheres to sim with material `material` and initial velocity
 /// velocity_of(x) (m/s; a test starts with the quasi-static velocity field of its loading, so
 /// that the sudden start of the platens sends no stress wave through the specimen), sets the
-/// bond law from ice and bonds every pair whose gap is below bond_tolerance of the smaller
-/// radius (all elements of sim: add walls, not other elements, after this). Returns the id of
+/// bond law from ice and bonds every pair whose gap is below bond_tolerance (plus the gap the
+/// packing itself leaves, Specimen::bond_gap) of the smaller radius (all elements of sim: add walls, not other elements, after this). Returns the id of
 /// the first element (they are consecutive) and the number of bonds.
 template <class Sim, class VelocityField = AtRest>
 std::pair<Index, std::size_t> add_specimen(Sim& sim, const Specimen& s, unsigned material, const BondedIceParams& ice,
@@ -305,7 +340,7 @@ std::pair<Index, std::size_t> add_specimen(Sim& sim, const Specimen& s, unsigned
   }
   sim.set_bond_params({T(ice.bond_modulus), T(ice.stiffness_ratio), T(ice.radius_multiplier), T(ice.tensile_strength),
                        T(ice.shear_strength)});
-  const std::size_t bonds = sim.bond_neighbours(bond_tolerance);
+  const std::size_t bonds = sim.bond_neighbours(bond_tolerance + s.bond_gap);
   return {first, bonds};
 }
 
