@@ -26,9 +26,15 @@ inline constexpr int pass_blocks = ICEDEM_CUDA_PASS_BLOCKS;
 
 /// Element flags: prescribed translation keeps v, prescribed rotation keeps w; with free_heave
 /// a prescribed translation holds only the horizontal velocity (x, y) and z follows the forces.
+/// A dormant element (always with both fixed) belongs to a rigidly driven reservoir: it moves
+/// at its velocity, and no pass evaluates its forces or a bond between two dormant elements
+/// (such a bond, created at rest and moved rigidly, carries exactly nothing). A retired element
+/// has left the domain: it is frozen, out of the neighbour lists, and its bonds act no more.
 inline constexpr unsigned char fixed_translation = 1;
 inline constexpr unsigned char fixed_rotation = 2;
 inline constexpr unsigned char free_heave = 4;
+inline constexpr unsigned char dormant = 8;
+inline constexpr unsigned char retired = 16;
 
 /// The force that moves an element of flags fl: all of f, none of it, or its vertical part.
 template <class T>
@@ -78,6 +84,7 @@ struct DriftPass {
   unsigned* moved;
   ICEDEM_HD void operator()(Index i) const {
     const unsigned char fl = e.flags[i];
+    if (fl & retired) return;
     integrators::Motion<T> m{e.x[i], e.v[i], e.w[i]};
     Integrator::first_half(m, moving_force(fl, e.f[i]),
                            fl & fixed_rotation ? math::Vec3<T>{} : e.t[i], e.inv_mass[i], e.inv_inertia[i], dt);
@@ -182,6 +189,14 @@ struct BondPass {
 
   ICEDEM_HD void operator()(PairIndex b) const {
     const Index i = bi[b], j = bj[b];
+    const unsigned char fi = e.flags[i], fj = e.flags[j];
+    if ((fi & fj) & dormant) return;  // at rest in the rigid reservoir: its outputs stay zero
+    if ((fi | fj) & retired) {
+      out.force[b] = {};
+      out.torque_i[b] = {};
+      out.energy[b] = T(0);
+      return;
+    }
     if (state[b].mode == bonds::BreakMode::intact) {
       bonds::BondKinematics<T> k{e.x[i], e.x[j], e.v[i], e.v[j], e.w[i], e.w[j], e.radius[i], e.radius[j]};
       if (BondLaw::damped(params)) {
@@ -379,6 +394,8 @@ struct ElementPass {
   }
 
   ICEDEM_HD void operator()(Index i) const {
+    const unsigned char fl = e.flags[i];
+    if (fl & (dormant | retired)) return;  // moved rigidly by DriftPass, or frozen
     const math::Vec3<T> x = e.x[i], v = e.v[i], w = e.w[i];
     const T r = e.radius[i], m = e.mass[i];
     math::Vec3<T> f = e.f_ext[i] + gravity * m, t{};
@@ -427,7 +444,6 @@ struct ElementPass {
 
     e.f[i] = f;
     e.t[i] = t;
-    const unsigned char fl = e.flags[i];
     integrators::Motion<T> mo{x, v, w};
     Integrator::second_half(mo, moving_force(fl, f), fl & fixed_rotation ? math::Vec3<T>{} : t,
                             e.inv_mass[i], e.inv_inertia[i], dt);
@@ -441,6 +457,7 @@ template <class T>
 struct WallScan {
   const math::Vec3<T>* x;
   const T* radius;
+  const unsigned char* flags;   // dormant and retired elements touch no wall
   const Triangle<T>* triangles;
   const unsigned* wall_begin;   // triangle range of each wall
   const math::Vec3<T>* box_lo;  // wall bounding boxes at this rebuild
@@ -450,6 +467,7 @@ struct WallScan {
 
   template <class Emit>
   ICEDEM_HD void operator()(Index i, Emit&& emit) const {
+    if (flags[i] & (dormant | retired)) return;
     const math::Vec3<T> p = x[i];
     const T reach = radius[i] + skin;
     for (unsigned wl = 0; wl < n_walls; ++wl) {
@@ -482,6 +500,38 @@ struct FillWallCandidates {
   ICEDEM_HD void operator()(Index i) const {
     PairIndex q = offset[i];
     scan(i, [&](unsigned k) { triangle[q++] = k; });
+  }
+};
+
+/// Frees the dormant elements whose centres lie in [lo, hi]: they leave the reservoir at the
+/// velocity it drove them with.
+template <class T>
+struct ReleaseInBox {
+  const math::Vec3<T>* x;
+  unsigned char* flags;
+  math::Vec3<T> lo, hi;
+  ICEDEM_HD void operator()(Index i) const {
+    if (!(flags[i] & dormant)) return;
+    const math::Vec3<T> p = x[i];
+    if (p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x <= hi.x && p.y <= hi.y && p.z <= hi.z) flags[i] = 0;
+  }
+};
+
+/// Retires the live elements whose centres lie outside [lo, hi]: they stop where they are.
+template <class T>
+struct RetireOutside {
+  ElementView<T> e;
+  unsigned char* flags;
+  math::Vec3<T> lo, hi;
+  ICEDEM_HD void operator()(Index i) const {
+    if (flags[i] & (dormant | retired)) return;
+    const math::Vec3<T> p = e.x[i];
+    if (p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x <= hi.x && p.y <= hi.y && p.z <= hi.z) return;
+    flags[i] = fixed_translation | fixed_rotation | retired;
+    e.v[i] = {};
+    e.w[i] = {};
+    e.f[i] = {};
+    e.t[i] = {};
   }
 };
 

@@ -87,11 +87,22 @@ struct MinMax {
             {a.hi.x > b.hi.x ? a.hi.x : b.hi.x, a.hi.y > b.hi.y ? a.hi.y : b.hi.y, a.hi.z > b.hi.z ? a.hi.z : b.hi.z}};
   }
 };
+/// The box of one element's centre; empty (lo > hi) for a retired element, which the grid
+/// need not cover.
 template <class T>
 struct PointBox {
   const math::Vec3<T>* x;
-  ICEDEM_HD Box<T> operator()(Index k) const { return {x[k], x[k]}; }
+  const unsigned char* flags;
+  ICEDEM_HD Box<T> operator()(Index k) const {
+    if (flags[k] & retired) {
+      const T big = std::numeric_limits<T>::max();
+      return {{big, big, big}, {-big, -big, -big}};
+    }
+    return {x[k], x[k]};
+  }
 };
+/// Kinetic and gravitational energy of one live element (a dormant reservoir's rigid drift and
+/// a retired element count for nothing).
 template <class T>
 struct KineticEnergy {
   const math::Vec3<T>* v;
@@ -99,9 +110,11 @@ struct KineticEnergy {
   const math::Vec3<T>* x;
   const T* mass;
   const T* inv_inertia;
+  const unsigned char* flags;
   math::Vec3<T> g;
   ICEDEM_HD Energies<T> operator()(Index k) const {
     Energies<T> e;
+    if (flags[k] & (dormant | retired)) return e;
     e.kinetic_translation = T(0.5) * mass[k] * math::norm2(v[k]);
     e.kinetic_rotation = inv_inertia[k] > T(0) ? T(0.5) * math::norm2(w[k]) / inv_inertia[k] : T(0);
     e.gravity = -mass[k] * math::dot(g, x[k]);
@@ -146,6 +159,9 @@ struct AddWallLoads {
   ICEDEM_HD WallLoad<T> operator()(const WallLoad<T>& a, const WallLoad<T>& b) const {
     return {a.force + b.force, a.moment + b.moment};
   }
+};
+struct Live {
+  ICEDEM_HD bool operator()(unsigned char f) const { return !(f & (dormant | retired)); }
 };
 struct NotIntact {
   ICEDEM_HD bool operator()(std::uint32_t s) const { return s != 0xffffffffu; }
@@ -215,6 +231,33 @@ class Simulation {
                                                 (rotation ? detail::fixed_rotation : 0) |
                                                 (translation && free_heave ? detail::free_heave : 0));
   }
+  /// Makes element i part of a rigidly driven reservoir (a sheet's ice not yet fed into the
+  /// domain): it moves at the prescribed velocity and costs no force evaluation, nor do the
+  /// bonds between two such elements, until release() frees it.
+  void make_dormant(Index i) {
+    require_building("make_dormant");
+    h_flags_.at(i) = detail::fixed_translation | detail::fixed_rotation | detail::dormant;
+  }
+
+  /// Frees the dormant elements whose centres lie in the box [lo, hi] (m): they go on at the
+  /// velocity the reservoir drove them with, under their forces from the next step on.
+  void release(const V3& lo, const V3& hi) {
+    require_initialized();
+    launch(n_, detail::ReleaseInBox<T>{thrust::raw_pointer_cast(x_.data()), thrust::raw_pointer_cast(flags_.data()), lo, hi});
+    moved_[0] = 1u;  // new lists at the next step: the freed elements get their wall rows
+  }
+  /// Retires the live elements whose centres lie outside the box [lo, hi] (m): they stop, leave
+  /// the neighbour lists, and their bonds act no more (ice that has left the domain).
+  void retire_outside(const V3& lo, const V3& hi) {
+    require_initialized();
+    launch(n_, detail::RetireOutside<T>{element_view(), thrust::raw_pointer_cast(flags_.data()), lo, hi});
+    moved_[0] = 1u;
+  }
+  /// Elements that are neither dormant nor retired.
+  Index live_count() const {
+    return static_cast<Index>(thrust::count_if(Backend::policy(), flags_.begin(), flags_.end(), detail::Live{}));
+  }
+
   /// Sets the velocity of every element with prescribed translation, m/s: a driven boundary
   /// that speeds up or stops. Before initialize() it sets their initial velocity.
   void set_prescribed_velocity(const V3& velocity) {
@@ -512,9 +555,10 @@ class Simulation {
   }
 
   Energies<T> energies() const {
-    detail::KineticEnergy<T> ke{thrust::raw_pointer_cast(v_.data()), thrust::raw_pointer_cast(w_.data()),
-                                thrust::raw_pointer_cast(x_.data()), thrust::raw_pointer_cast(mass_.data()),
-                                thrust::raw_pointer_cast(inv_inertia_.data()), settings_.gravity};
+    detail::KineticEnergy<T> ke{thrust::raw_pointer_cast(v_.data()),           thrust::raw_pointer_cast(w_.data()),
+                                thrust::raw_pointer_cast(x_.data()),           thrust::raw_pointer_cast(mass_.data()),
+                                thrust::raw_pointer_cast(inv_inertia_.data()), thrust::raw_pointer_cast(flags_.data()),
+                                settings_.gravity};
     Energies<T> e = detail::deterministic_reduce<Backend>(ke, n_, Energies<T>{}, detail::AddEnergies<T>{}, energy_scratch_);
     e.contact = detail::deterministic_reduce<Backend>(detail::ReadScalar<T>{thrust::raw_pointer_cast(pair_energy_.data())},
                                                       pairs_.size(), T(0), detail::Plus{}, scalar_scratch_);
@@ -573,6 +617,7 @@ class Simulation {
     a.array("f_ext", to_host(f_ext_));
     a.array("x_ref", to_host(x_ref_));
     a.array("moved", to_host(moved_));
+    a.array("flags", to_host(flags_));
     a.array("pair_i", to_host(pairs_.i));
     a.array("pair_j", to_host(pairs_.j));
     a.array("pair_offset", to_host(pairs_.offset));
@@ -625,6 +670,7 @@ class Simulation {
     auto x = a.array<V3>("x", n), v = a.array<V3>("v", n), w = a.array<V3>("w", n), f = a.array<V3>("f", n),
          t = a.array<V3>("t", n), f_ext = a.array<V3>("f_ext", n), x_ref = a.array<V3>("x_ref", n);
     auto moved = a.array<unsigned>("moved", 1);
+    auto flags = a.array<unsigned char>("flags", n);
     auto pi = a.array<Index>("pair_i");
     const std::int64_t np = static_cast<std::int64_t>(pi.size());
     auto pj = a.array<Index>("pair_j", np);
@@ -656,6 +702,15 @@ class Simulation {
       if (wtri[q] >= h_tri_.size()) bad("wall contact " + std::to_string(q) + " names a triangle that does not exist");
     for (std::int64_t k = 0; k < n; ++k)
       if (poff[k] > poff[k + 1] || poffj[k] > poffj[k + 1] || woff[k] > woff[k + 1]) bad("rows out of order at element " + std::to_string(k));
+    // A flag may change only as release and retire change it: a dormant element may be freed,
+    // a free one retired.
+    for (std::int64_t k = 0; k < n; ++k) {
+      const unsigned char built = h_flags_[k], now = flags[k];
+      const bool same = now == built, freed = (built & detail::dormant) && now == 0,
+                 gone = !(built & detail::dormant) && now == (detail::fixed_translation | detail::fixed_rotation | detail::retired);
+      const bool freed_then_gone = (built & detail::dormant) && now == (detail::fixed_translation | detail::fixed_rotation | detail::retired);
+      if (!(same || freed || gone || freed_then_gone)) bad("element " + std::to_string(k) + " has flags no run could give it");
+    }
 
     step_ = step;
     rebuilds_ = rebuilds;
@@ -663,7 +718,7 @@ class Simulation {
     t_build_ = t_build;
     settings_.water.current = current;
     from_host(x_, x); from_host(v_, v); from_host(w_, w); from_host(f_, f); from_host(t_, t);
-    from_host(f_ext_, f_ext); from_host(x_ref_, x_ref); from_host(moved_, moved);
+    from_host(f_ext_, f_ext); from_host(x_ref_, x_ref); from_host(moved_, moved); from_host(flags_, flags);
     from_host(pairs_.i, pi); from_host(pairs_.j, pj); from_host(pairs_.offset, poff); from_host(pairs_.by_j, pbyj);
     from_host(pairs_.offset_j, poffj); from_host(pair_history_, phist);
     from_host(pair_force_, pf); from_host(pair_torque_i_, pti); from_host(pair_energy_, pe);
@@ -716,7 +771,12 @@ class Simulation {
     mix_all(wall_material_);
     mix_all(radius_);
     mix_all(mass_);
-    mix_all(flags_);
+    // The flags as built: release and retire change them during the run (state, checkpointed).
+    {
+      const std::uint64_t count = h_flags_.size();
+      mix(&count, sizeof count);
+      mix(h_flags_.data(), h_flags_.size());
+    }
     mix_all(material_);
     mix_all(bi_);
     mix_all(bj_);
@@ -970,12 +1030,14 @@ class Simulation {
 
   void rebuild() {
     ++rebuilds_;
-    const detail::Box<T> box = detail::deterministic_reduce<Backend>(
-        detail::PointBox<T>{thrust::raw_pointer_cast(x_.data())}, n_, detail::Box<T>{x_[0], x_[0]}, detail::MinMax<T>{},
-        box_scratch_);
+    const T big = std::numeric_limits<T>::max();
+    detail::Box<T> box = detail::deterministic_reduce<Backend>(
+        detail::PointBox<T>{thrust::raw_pointer_cast(x_.data()), thrust::raw_pointer_cast(flags_.data())}, n_,
+        detail::Box<T>{{big, big, big}, {-big, -big, -big}}, detail::MinMax<T>{}, box_scratch_);
+    if (box.lo.x > box.hi.x) box = {x_[0], x_[0]};  // every element retired: any grid will do
     const auto grid = neighbor::CellGrid<T>::make(box.lo, box.hi, T(2) * r_max_ + settings_.skin,
                                                   std::max<std::size_t>(4 * std::size_t(n_), 64));
-    cells_.build(x_, grid);
+    cells_.build(x_, grid, thrust::raw_pointer_cast(flags_.data()));
 
     // Element pairs, with their history carried over by (i, j).
     std::swap(old_pairs_, pairs_);
@@ -1027,10 +1089,11 @@ class Simulation {
     std::swap(old_wc_triangle_, wc_triangle_);
     old_wc_history_.swap(wc_history_);
     wc_offset_.resize(n_ + 1);
-    detail::WallScan<T> scan{thrust::raw_pointer_cast(x_.data()),        thrust::raw_pointer_cast(radius_.data()),
-                             thrust::raw_pointer_cast(tri_cur_.data()),  thrust::raw_pointer_cast(wall_begin_.data()),
-                             thrust::raw_pointer_cast(box_lo_.data()),   thrust::raw_pointer_cast(box_hi_.data()),
-                             nw,                                          settings_.skin};
+    detail::WallScan<T> scan{thrust::raw_pointer_cast(x_.data()),       thrust::raw_pointer_cast(radius_.data()),
+                             thrust::raw_pointer_cast(flags_.data()),   thrust::raw_pointer_cast(tri_cur_.data()),
+                             thrust::raw_pointer_cast(wall_begin_.data()), thrust::raw_pointer_cast(box_lo_.data()),
+                             thrust::raw_pointer_cast(box_hi_.data()),  nw,
+                             settings_.skin};
     launch(n_, detail::CountWallCandidates<T>{scan, thrust::raw_pointer_cast(wc_offset_.data())});
     wc_offset_[n_] = 0;
     thrust::exclusive_scan(Backend::policy(), wc_offset_.begin(), wc_offset_.end(), wc_offset_.begin());

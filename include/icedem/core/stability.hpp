@@ -61,7 +61,8 @@ void host_parallel_ranges(std::size_t n, const F& f) {
 /// the critical step and diverges at 1.05 (tests/physics/test_time_step_and_rolling.cpp).
 ///
 /// Degrees of freedom with prescribed motion (flags bit 1: translation, bit 2: rotation; bit 4
-/// frees the vertical translation of a prescribed one) are held fixed. Deterministic: the start vector comes from a fixed integer hash.
+/// frees the vertical translation of a prescribed one) are held fixed; bonds between two
+/// dormant elements (bit 8: a driven reservoir, all held) are skipped. Deterministic: the start vector comes from a fixed integer hash.
 template <class BondLaw, class T>
 double bonded_max_eigenvalue(const typename BondLaw::Params& params, const std::vector<math::Vec3<T>>& x,
                              const std::vector<T>& radius, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& bonds,
@@ -127,6 +128,10 @@ double bonded_max_eigenvalue(const typename BondLaw::Params& params, const std::
     host_parallel_ranges(bonds.size(), [&](std::size_t b0, std::size_t b1) {
       for (std::size_t b = b0; b < b1; ++b) {
         const auto [i, j] = bonds[b];
+        if ((flags[i] & 8u) && (flags[j] & 8u)) {  // both in a dormant reservoir: all held
+          bond_force[b] = bond_moment[b] = bond_point[b] = V{};
+          continue;
+        }
         const math::Vec3<T> dij = x[j] - x[i];
         typename BondLaw::State st = BondLaw::create(elastic, math::Vec3<T>{}, dij, radius[i], radius[j]);
         const bonds::BondKinematics<T> kin{vec_cast<T>(u[i] * eps), dij + vec_cast<T>(u[j] * eps),

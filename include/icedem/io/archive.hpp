@@ -23,8 +23,9 @@ namespace icedem::io {
 inline constexpr char archive_magic[16] = {'i', 'c', 'e', 'd', 'e', 'm', '-', 'a', 'r', 'c', 'h', 'i', 'v', 'e', 0, 0};
 /// Raised whenever the records a checkpoint holds change, so that an older file is refused by
 /// its version rather than by a record name. 2: contact history and energy per bond (the pair of
-/// a bond is the bond's), one stored torque per pair and bond.
-inline constexpr std::uint32_t archive_version = 2;
+/// a bond is the bond's), one stored torque per pair and bond. 3: element flags (released and
+/// retired elements change them during a run).
+inline constexpr std::uint32_t archive_version = 3;
 
 /// Writes an archive to `path` through `path.tmp`, renamed over `path` by commit(): a run
 /// killed while writing leaves the previous archive whole.

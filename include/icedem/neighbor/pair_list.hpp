@@ -23,14 +23,19 @@ struct BondRows {
 
 namespace detail {
 
+/// Flag bit of an element that has left the domain (core/kernels.hpp, detail::retired): it
+/// sorts after every cell, so no cell range holds it and no pair names it.
+inline constexpr unsigned char retired_flag = 16;
+
 template <class T>
 struct CellKeys {
   const math::Vec3<T>* x;
+  const unsigned char* flags;  // null: every element takes part
   CellGrid<T> grid;
   CellId* key;
   Index* value;
   ICEDEM_HD void operator()(Index k) const {
-    key[k] = grid.id(x[k]);
+    key[k] = flags && (flags[k] & retired_flag) ? static_cast<CellId>(grid.cells()) : grid.id(x[k]);
     value[k] = k;
   }
 };
@@ -47,6 +52,7 @@ struct PairScan {
   CellGrid<T> grid;
   T skin;
   BondRows bonds;
+  const unsigned char* flags = nullptr;  // retired elements have no pairs
 
   /// Whether a bond joins i and j > i (a bond's row is its lower end; a few per element).
   ICEDEM_HD bool bonded(Index i, Index j) const {
@@ -58,6 +64,7 @@ struct PairScan {
 
   template <class Emit>
   ICEDEM_HD void operator()(Index i, Emit&& emit) const {
+    if (flags && (flags[i] & retired_flag)) return;
     int cx, cy, cz;
     grid.coords(x[i], cx, cy, cz);
     const math::Vec3<T> xi = x[i];
@@ -119,14 +126,18 @@ struct CellIndex {
   vec<Index> sorted;
   vec<Index> begin, end;
   CellGrid<T> grid{};
+  const unsigned char* flags = nullptr;  // of the last build
 
-  void build(const vec<math::Vec3<T>>& x, const CellGrid<T>& g) {
+  /// Sorts the elements by cell; with `flags` (a device pointer, or null) retired elements go
+  /// to no cell.
+  void build(const vec<math::Vec3<T>>& x, const CellGrid<T>& g, const unsigned char* element_flags = nullptr) {
     grid = g;
+    flags = element_flags;
     const Index n = static_cast<Index>(x.size());
     keys.resize(n);
     sorted.resize(n);
-    Backend::for_each(n, detail::CellKeys<T>{thrust::raw_pointer_cast(x.data()), g, thrust::raw_pointer_cast(keys.data()),
-                                             thrust::raw_pointer_cast(sorted.data())});
+    Backend::for_each(n, detail::CellKeys<T>{thrust::raw_pointer_cast(x.data()), element_flags, g,
+                                             thrust::raw_pointer_cast(keys.data()), thrust::raw_pointer_cast(sorted.data())});
     // Stable, so that equal keys keep index order on every backend (determinism).
     thrust::stable_sort_by_key(Backend::policy(), keys.begin(), keys.end(), sorted.begin());
     const std::size_t nc = g.cells();
@@ -139,9 +150,15 @@ struct CellIndex {
   }
 
   detail::PairScan<T> scanner(const vec<math::Vec3<T>>& x, const vec<T>& radius, T skin, BondRows bonds = {}) const {
-    return {thrust::raw_pointer_cast(x.data()), thrust::raw_pointer_cast(radius.data()),
-            thrust::raw_pointer_cast(sorted.data()), thrust::raw_pointer_cast(begin.data()),
-            thrust::raw_pointer_cast(end.data()), grid, skin, bonds};
+    return {thrust::raw_pointer_cast(x.data()),
+            thrust::raw_pointer_cast(radius.data()),
+            thrust::raw_pointer_cast(sorted.data()),
+            thrust::raw_pointer_cast(begin.data()),
+            thrust::raw_pointer_cast(end.data()),
+            grid,
+            skin,
+            bonds,
+            flags};
   }
 };
 
