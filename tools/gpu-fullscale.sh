@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # The full-scale cone (bench/cases/cone_jz20_fullscale.cfg) in parts of at most one device call
-# each: `start` builds (register caps 3 and 1 side by side, and, when the call carries it, the
-# tree of an earlier commit in .gpu-baseline/ as a same-card baseline), runs the CUDA tests,
-# the bonded-slab benchmark of each build and a 0.3 s cone run of the baseline, ncu of a few steps, then the cone
-# until the call's time is nearly spent, saving a checkpoint in out/fullscale (kept on the
-# machine while it stays warm); `resume` continues from it. Both pack the records (no
-# checkpoint, no frames) into $OUT.
+# each: `start` builds (and, when the call carries it, the tree of an earlier commit in
+# .gpu-baseline/ as a same-card baseline of the bonded slab), runs the CUDA tests, the
+# bonded-slab benchmark of each build, ncu of a few steps when NCU=1, then the cone until the
+# call's time is nearly spent, saving a checkpoint in out/fullscale (kept on the machine while
+# it stays warm); `resume` continues from it. Both pack the records (no checkpoint, no frames)
+# into $OUT. The sheet's random packing is read from .packing-cache/ when the call carries it
+# (make it here first: a run of the case with packing.cache=.packing-cache writes it).
 #   usage: tools/gpu-fullscale.sh start|resume [t_end] [call_seconds]
 #   baseline: git archive COMMIT CMakeLists.txt cmake include bench examples tests | tar -x -C .gpu-baseline
 set -uo pipefail
@@ -19,6 +20,8 @@ out=${OUT:-out/gpu}
 run=out/fullscale
 logs=out/fullscale-logs  # packed into the tarball: only 8 files come back from $OUT
 mkdir -p "$out" "$logs"
+cache=""
+[ -d .packing-cache ] && cache="packing.cache=.packing-cache"
 log() { echo "== $*" | tee -a "$out/fullscale.log"; }
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | tee -a "$out/fullscale.log"
 # The device copy's .git can lag its tree (seen: the session's base commit); "-dirty" flags that.
@@ -31,29 +34,21 @@ if [ "$phase" = start ]; then
     cmake --build "$dir" -j 6 --target "$@" > "$logs/build-$(basename "$dir").log" 2>&1 || tail -30 "$logs/build-$(basename "$dir").log"
   }
   build build-gpu-b3 . 3 bonded_slab_cuda level_ice_cone_cuda icedem_cuda_tests &
-  build build-gpu-b1 . 1 bonded_slab_cuda &
-  [ -d .gpu-baseline ] && build "$PWD/build-gpu-base" .gpu-baseline 3 bonded_slab_cuda level_ice_cone_cuda &
+  [ -d .gpu-baseline ] && build "$PWD/build-gpu-base" .gpu-baseline 3 bonded_slab_cuda &
   wait
   log "build $(( $(date +%s) - t0 )) s"
   build-gpu-b3/tests/cuda/icedem_cuda_tests --duration=true > "$logs/cuda-tests.log" 2>&1
   log "icedem_cuda_tests rc $?: $(grep -E '^\[doctest\] (test cases|assertions)' "$logs/cuda-tests.log" | tr '\n' ' ')"
-  for b in b3 b1 base; do
+  for b in b3 base; do
     [ -x build-gpu-$b/bench/bonded_slab_cuda ] || continue
     log "bonded slab, build $b"
     timeout 60 build-gpu-$b/bench/bonded_slab_cuda 1000000 500 2>&1 | tee -a "$out/fullscale.log" | tail -5
   done
-  for b in base b3; do  # the same short cone on both trees
-    [ -x build-gpu-$b/examples/level_ice_cone_cuda ] || continue
-    log "cone t_end 0.3 ramp_time 0.2, build $b"
-    timeout 90 build-gpu-$b/examples/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=0.3 ramp_time=0.2 \
-      output_dir=out/cone-short-$b > "$logs/cone-short-$b.log" 2>&1
-    grep -E "spheres|^done|broken" "$logs/cone-short-$b.log" | tail -3 | tee -a "$out/fullscale.log"
-  done
-  if command -v ncu > /dev/null; then
+  if [ "${NCU:-0}" = 1 ] && command -v ncu > /dev/null; then
     log "ncu, a few full-scale steps"
     timeout 100 ncu --launch-skip 400 --launch-count 28 --section SpeedOfLight --section LaunchStats --section Occupancy \
       build-gpu-b3/examples/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=0.3 ramp_time=0.2 \
-      sample_every=0.01 output_dir=out/profile > "$logs/ncu.txt" 2>&1
+      sample_every=0.01 $cache output_dir=out/profile > "$logs/ncu.txt" 2>&1
     grep -E "^  [A-Za-z_].*\(|Duration|DRAM Throughput|Registers Per|Achieved Occupancy" "$logs/ncu.txt" | head -120 >> "$out/fullscale.log"
   fi
   rm -rf "$run"
@@ -66,8 +61,8 @@ fi
 limit=$(( budget - ($(date +%s) - t0) - 60 ))
 log "cone $phase: t_end $t_end, wall_limit $limit s"
 build-gpu-b3/examples/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=$t_end checkpoint_every=2 \
-  wall_limit=$limit output_dir=$run $extra > "$logs/cone-$phase.log" 2>&1
+  wall_limit=$limit output_dir=$run $cache $extra > "$logs/cone-$phase.log" 2>&1
 log "cone rc $?"
-grep -E "spheres|resumed|^done|horizontal|ISO|dominant|tensile|broken|stopped" "$logs/cone-$phase.log" | tee -a "$out/fullscale.log"
+grep -E "spheres|resumed|^done|horizontal|ISO|window|dominant|cracks|tensile|broken|stopped" "$logs/cone-$phase.log" | tee -a "$out/fullscale.log"
 tar -czf "$out/fullscale-$phase.tar.gz" --exclude=checkpoint.bin --exclude=checkpoint.bin.tmp --exclude=vtk -C out fullscale fullscale-logs
 ls -la "$out" "$run"

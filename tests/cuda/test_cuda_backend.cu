@@ -4,6 +4,7 @@
 
 #include "icedem/backends/cuda.hpp"
 #include "icedem/icedem.hpp"
+#include "icedem/scenarios/floating_sheet.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -36,6 +37,52 @@ Simulation<Config<B>> make_block(double tensile) {
   sim.add_wall(floor, ice);
   sim.initialize();
   return sim;
+}
+
+/// A floating sheet of the issue-10 water law: cells with added mass and skin friction in a
+/// current, an absorbing band along one side, bond dashpots, the rear third a dormant
+/// reservoir; strong bonds so that the run stays elastic.
+template <class B>
+Simulation<Config<B>> make_sheet() {
+  scenarios::PackingParams pk;
+  pk.packing = "random";
+  pk.bond_tolerance = 0.7;
+  pk.max_sweeps = 50;
+  const auto sheet = scenarios::floating_sheet(-0.2, -0.1, 0.4, 0.2, 0.06, 0.01, pk, 910, 1025, 0);
+  Settings<double> s;
+  s.dt_safety = 0.4;
+  s.water.enabled = true;
+  s.water.current = {0.1, 0, 0};
+  s.water.skin_friction = 0.2;
+  s.water.added_mass_length = 0.1;
+  s.water.sponge = {.width = 0.05, .rate = 20, .x_lo = -0.2, .x_hi = 0.2, .y_lo = -0.1, .y_hi = 0.1, .edges = 8u};
+  Simulation<Config<B>> sim(s);
+  auto ice = contact::sea_ice();
+  ice.density = sheet.element_density;
+  ice.youngs_modulus = 1e7;
+  const Index first = scenarios::add_floating_sheet(sim, sheet, sim.add_material(ice), {0.1, 0, 0});
+  for (std::size_t k = 0; k < sheet.packing.size(); ++k)
+    if (sheet.packing.x[k].x < -0.08) sim.make_dormant(first + Index(k));
+  sim.set_bond_params({.modulus = 1e7, .tensile_strength = 1e9, .shear_strength = 1e9, .damping_normal = 0.1,
+                       .damping_shear = 0.1, .damping_twist = 0.1, .damping_bending = 0.1});
+  sim.bond_neighbours(0.7);
+  sim.initialize();
+  return sim;
+}
+
+/// The sheet run: an edge lifted for a while, the front of the reservoir released, ice beyond
+/// x = 0.25 m retired.
+template <class S>
+void run_sheet(S& sim) {
+  const auto x0 = sim.state().x;
+  for (Index i = 0; i < sim.size(); ++i)
+    if (x0[i].x > 0.15) sim.set_external_force(i, {0, 0, 0.05});
+  sim.run(500);
+  for (Index i = 0; i < sim.size(); ++i) sim.set_external_force(i, {});
+  sim.release({-0.12, -1, -1}, {1, 1, 1});
+  sim.run(500);
+  sim.retire_outside({-1, -1, -1}, {0.25, 1, 1});
+  sim.run(500);
 }
 
 double max_relative_difference(const std::vector<math::Vec3<double>>& a, const std::vector<math::Vec3<double>>& b,
@@ -104,4 +151,22 @@ TEST_CASE("cuda: a run continued from its checkpoint is bit-identical; the seria
   host.run(1500);
   const double nh = double(host.broken_bond_count()), nd = double(whole.broken_bond_count());
   CHECK(std::abs(nh - nd) <= 0.05 * nd + 1);
+}
+
+TEST_CASE("cuda: a floating sheet with cells, added mass, bands, dashpots and a fed reservoir equals the serial oracle") {
+  auto host = make_sheet<backends::Serial>();
+  auto dev = make_sheet<backends::Cuda>();
+  CHECK(host.dt() == dev.dt());
+  run_sheet(host);
+  run_sheet(dev);
+  const auto hs = host.state(), ds = dev.state();
+  CHECK(max_relative_difference(hs.x, ds.x, 0.01) < 1e-9);
+  CHECK(max_relative_difference(hs.v, ds.v, 0.1) < 1e-9);
+  CHECK(host.live_count() == dev.live_count());
+  auto again = make_sheet<backends::Cuda>();
+  run_sheet(again);
+  const auto as = again.state();
+  bool same = true;
+  for (std::size_t k = 0; k < as.x.size(); ++k) same = same && as.x[k] == ds.x[k] && as.v[k] == ds.v[k];
+  CHECK(same);
 }

@@ -40,8 +40,8 @@ template <class Sim>
 void advance(Sim& sim, const Cone::Params& p, std::uint64_t last) {
   while (sim.step_count() < last) {
     const double v = Cone::drift_speed_at(p, double(sim.time()) + double(sim.dt()));
-    sim.set_prescribed_velocity({-v, 0, 0});
-    sim.set_water_current({-v, 0, 0});
+    sim.set_prescribed_velocity({v, 0, 0});
+    sim.set_water_current({v, 0, 0});
     sim.step();
   }
 }

@@ -30,6 +30,26 @@ struct LoadStatistics {
   double peak_mean = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// Indices of the peaks of x (definition at load_statistics): the largest sample of each run
+/// strictly above `mean`, where it exceeds `threshold` and is neither the first nor the last sample.
+inline std::vector<std::size_t> peak_indices(const std::vector<double>& x, double mean, double threshold) {
+  std::vector<std::size_t> out;
+  const std::size_t n = x.size();
+  std::size_t i = 0;
+  while (i < n) {
+    if (!(x[i] > mean)) {
+      ++i;
+      continue;
+    }
+    std::size_t best = i;  // largest sample of this excursion above the mean
+    for (; i < n && x[i] > mean; ++i) {
+      if (x[i] > x[best]) best = i;
+    }
+    if (x[best] > threshold && best != 0 && best != n - 1) out.push_back(best);
+  }
+  return out;
+}
+
 /// Mean, population standard deviation, extremes and peaks of the record x.
 ///
 /// Peak definition (one peak per load event, as in ice-load peak statistics where each
@@ -71,20 +91,9 @@ inline LoadStatistics load_statistics(const std::vector<double>& x, double k = 1
   s.threshold = s.mean + k * s.std_dev;
 
   double peak_sum = 0.0;
-  std::size_t i = 0;
-  while (i < n) {
-    if (!(x[i] > s.mean)) {
-      ++i;
-      continue;
-    }
-    std::size_t best = i;  // largest sample of this excursion above the mean
-    for (; i < n && x[i] > s.mean; ++i) {
-      if (x[i] > x[best]) best = i;
-    }
-    if (x[best] > s.threshold && best != 0 && best != n - 1) {
-      ++s.peak_count;
-      peak_sum += x[best];
-    }
+  for (const std::size_t p : peak_indices(x, s.mean, s.threshold)) {
+    ++s.peak_count;
+    peak_sum += x[p];
   }
   if (s.peak_count > 0) s.peak_mean = peak_sum / static_cast<double>(s.peak_count);
   return s;

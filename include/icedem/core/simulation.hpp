@@ -762,7 +762,12 @@ class Simulation {
     mix_value(settings_.water.skin_friction);
     mix_value(settings_.water.added_mass_length);
     const auto& sp = settings_.water.sponge;  // field by field: the struct has padding
-    for (const T v : {sp.width, sp.rate, sp.x_lo, sp.x_hi, sp.y_lo, sp.y_hi}) mix_value(v);
+    mix_value(sp.width);
+    mix_value(sp.rate);
+    mix_value(sp.x_lo);
+    mix_value(sp.x_hi);
+    mix_value(sp.y_lo);
+    mix_value(sp.y_hi);
     mix_value(sp.edges);
     mix_all(water_cell_);
     mix_all(pair_table_);  // every material pair's law constants (PairMaterial: scalars only)

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -29,6 +30,12 @@ enum class PlotStyle {
   linespoints,  ///< line with markers
 };
 
+/// A shaded range of x drawn behind the curves, with a legend label (a design band, say).
+struct XBand {
+  double lo = 0, hi = 0;  ///< x range, in x's unit
+  std::string label{};
+};
+
 /// Several columns of one CSV file against one x column (a load time history, say).
 /// Fields are in declaration order for designated initialisers:
 /// `io::PlotSpec{.csv = "out/loads.csv", .x = "t", .y = {"Fx", "Fy"}, .png = "out/loads.png"}`.
@@ -47,6 +54,8 @@ struct PlotSpec {
   int width_px = 1200;                 ///< image width, pixels
   int height_px = 750;                 ///< image height, pixels
   std::string gnuplot = "gnuplot";     ///< gnuplot executable: a name looked up in PATH, or a path
+  std::vector<XBand> bands{};          ///< shaded x ranges behind the curves
+  double x_min = 0, x_max = 0;         ///< x range; both 0: gnuplot's own
 };
 
 /// One series of an XyPlotSpec: a y column against an x column of some CSV file.
@@ -71,11 +80,14 @@ struct XyPlotSpec {
   int width_px = 1200;               ///< image width, pixels
   int height_px = 750;               ///< image height, pixels
   std::string gnuplot = "gnuplot";   ///< gnuplot executable: a name looked up in PATH, or a path
+  std::vector<XBand> bands{};        ///< shaded x ranges behind the curves
+  double x_min = 0, x_max = 0;       ///< x range; both 0: gnuplot's own
 };
 
 /// The XyPlotSpec that draws a PlotSpec: one series per y column.
 [[nodiscard]] inline XyPlotSpec to_xy_plot(const PlotSpec& s) {
-  XyPlotSpec xy{{}, s.title, s.x_label, s.y_label, s.png, s.log_x, s.log_y, s.width_px, s.height_px, s.gnuplot};
+  XyPlotSpec xy{{},          s.title,     s.x_label,   s.y_label, s.png,   s.log_x, s.log_y,
+                s.width_px,  s.height_px, s.gnuplot,   s.bands,   s.x_min, s.x_max};
   for (std::size_t i = 0; i < s.y.size(); ++i)
     xy.series.push_back({s.csv, s.x, s.y[i], i < s.titles.size() ? s.titles[i] : std::string(), s.style});
   return xy;
@@ -183,6 +195,15 @@ inline void plot_warning(const std::filesystem::path& png, const std::string& wh
   gp << "set grid\nset key top left\n";
   if (spec.log_x) gp << "set logscale x\n";
   if (spec.log_y) gp << "set logscale y\n";
+  if (spec.x_min != 0 || spec.x_max != 0) gp << "set xrange [" << spec.x_min << ":" << spec.x_max << "]\n";
+  for (std::size_t b = 0; b < spec.bands.size(); ++b) {
+    const auto& band = spec.bands[b];
+    gp << "set object " << b + 1 << " rect from " << band.lo << ", graph 0 to " << band.hi
+       << ", graph 1 behind fillcolor rgb '#d0d8f0' fillstyle solid 0.6 noborder\n";
+    if (!band.label.empty())
+      gp << "set label " << b + 1 << " " << detail::gp_quote(band.label) << " at " << std::sqrt(band.lo * band.hi)
+         << ", graph 0.95 center\n";
+  }
   gp << "plot ";
   for (std::size_t i = 0; i < spec.series.size(); ++i) {
     const auto& s = spec.series[i];

@@ -32,10 +32,11 @@ struct CellKeys {
   const math::Vec3<T>* x;
   const unsigned char* flags;  // null: every element takes part
   CellGrid<T> grid;
+  CellId past_last;            // the key of no cell: grid.cells()
   CellId* key;
   Index* value;
   ICEDEM_HD void operator()(Index k) const {
-    key[k] = flags && (flags[k] & retired_flag) ? static_cast<CellId>(grid.cells()) : grid.id(x[k]);
+    key[k] = flags && (flags[k] & retired_flag) ? past_last : grid.id(x[k]);
     value[k] = k;
   }
 };
@@ -137,7 +138,8 @@ struct CellIndex {
     keys.resize(n);
     sorted.resize(n);
     Backend::for_each(n, detail::CellKeys<T>{thrust::raw_pointer_cast(x.data()), element_flags, g,
-                                             thrust::raw_pointer_cast(keys.data()), thrust::raw_pointer_cast(sorted.data())});
+                                             static_cast<CellId>(g.cells()), thrust::raw_pointer_cast(keys.data()),
+                                             thrust::raw_pointer_cast(sorted.data())});
     // Stable, so that equal keys keep index order on every backend (determinism).
     thrust::stable_sort_by_key(Backend::policy(), keys.begin(), keys.end(), sorted.begin());
     const std::size_t nc = g.cells();

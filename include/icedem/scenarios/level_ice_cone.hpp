@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "icedem/analysis/break_log.hpp"
 #include "icedem/analysis/design_codes.hpp"
 #include "icedem/analysis/spectrum.hpp"
 #include "icedem/analysis/statistics.hpp"
@@ -25,31 +26,48 @@
 #include "icedem/io/params.hpp"
 #include "icedem/io/plot.hpp"
 #include "icedem/io/progress.hpp"
+#include "icedem/scenarios/floating_sheet.hpp"
 #include "icedem/scenarios/ice_sheet.hpp"
 
 namespace icedem::scenarios {
 
 /// Level ice against a cone. Coordinates: cone axis on z through the origin, still water at
-/// z = 0, the sheet's front edge `gap` in front of the waterline circle at +x, drifting in -x.
+/// z = 0, the ice drifting in +x: its front edge starts `gap` before the waterline circle at -x,
+/// so the ice load on the cone is positive Fx. The sheet is a floating plate (random dense
+/// packing calibrated in the virtual laboratory, water cells: scenarios/floating_sheet.hpp),
+/// pushed by a rigid reservoir of the same ice behind it that feeds the domain as the front is
+/// consumed; frictionless side walls confine it as the ice around it would, absorbing bands
+/// along the sides and the rear let its waves leave, and ice that has passed the cone leaves the
+/// domain downstream.
 struct LevelIceCone {
   /// Every parameter with default, unit and range (io/params.hpp). The defaults are sized for
   /// the README's main job: a model-scale sheet that breaks against the cone within a few
-  /// minutes on 2 CPU cores. Full-scale JZ20-2-like values: see README.
+  /// minutes on 2 CPU cores. Full-scale JZ20-2-like values: bench/cases/cone_jz20_fullscale.cfg.
   struct Params {
     // ice sheet
     double thickness = 0.15;          ///< m
-    double sheet_length = 1.2;        ///< m, along the drift
+    double sheet_length = 1.2;        ///< length of the domain's ice along the drift at the start, m
     double sheet_width = 1.0;         ///< m
-    double radius = 0.02;             ///< sphere radius, m (4 HCP layers through the default thickness)
-    double ice_density = 910.0;       ///< kg/m^3
-    // Bonds of model ice calibrated in the virtual laboratory at D/h = 0.267 (4 layers):
+    double radius = 0.02;             ///< mean sphere radius, m (D/h = 0.267: 4 HCP layers' worth)
+    double ice_density = 910.0;       ///< kg/m^3 (the sheet's mass per area is rho_i h)
+    /// Random dense packing (isotropic: no lattice rows to cleave along), bonds across gaps up to
+    /// 0.7 of the smaller radius; tests/physics/test_isotropic_ice.cpp.
+    PackingParams packing = sheet_packing();
+    // Bonds of model ice calibrated in the virtual laboratory for that packing at D/h = 0.267:
     //   ice_calibration youngs_modulus=83.3e6 compressive_strength=166.7e3 flexural_strength=50e3 d_over_l=0.26667
+    //     packing.packing=random packing.bond_tolerance=0.7 packing.max_sweeps=200
     // (Froude-scaled Bohai ice: E/sigma_f = 1667, sigma_c/sigma_f = 3.33; docs/ice-laboratory.md).
-    double bond_modulus = 143.98e6;   ///< parallel-bond modulus E_b, Pa
+    double bond_modulus = 160.15e6;   ///< parallel-bond modulus E_b, Pa
     double stiffness_ratio = 2.5;     ///< kn / ks
     double radius_multiplier = 1.0;   ///< bond radius / sphere radius
-    double tensile_strength = 28.02e3;  ///< bond tensile strength, Pa
-    double shear_strength = 127.93e3;   ///< bond shear strength, Pa
+    double tensile_strength = 54.24e3;  ///< bond tensile strength, Pa
+    double shear_strength = 425.0e3;    ///< bond shear strength, Pa
+    /// Bond dashpots, critical damping ratios of a bonded pair's modes (bonds/parallel_bond.hpp):
+    /// ice's internal friction, and the damping of the lattice's own vibrations.
+    double damping_normal = 0.0;
+    double damping_shear = 0.0;
+    double damping_twist = 0.0;
+    double damping_bending = 0.0;
     double ice_friction = 0.1;        ///< ice-ice, -
     double ice_restitution = 0.3;     ///< -
     double drift_speed = 0.5;         ///< m/s
@@ -59,19 +77,36 @@ struct LevelIceCone {
     // shatters a small sheet: the drive and the current start from rest instead, close to the
     // cone, so contact begins slowly.
     double ramp_time = 0.5;           ///< the drift and the current rise linearly from 0 to drift_speed, s
-    // The drive: the sheet's last two rows move at the drift speed. Held rigidly (0) they also
-    // clamp the sheet vertically, a wall for flexural waves; pushed (1) they hold only the
-    // horizontal velocity and heave and turn with the ice, like the floe behind them.
-    int drive_free_heave = 0;         ///< 0 = rigid rear rows, 1 = rear rows pushed horizontally only
+    // The drive: the reservoir of ice behind the domain, moved rigidly at the drift speed.
+    /// Ice behind the domain fed into it as the front is consumed, m; 0 = none: the sheet's
+    /// last two rows (4 radii) are its drive.
+    double feed_length = 0.0;
+    /// Without feed: 0 = the driven rows are rigid, 1 = pushed horizontally only, free to heave
+    /// and turn with the ice (a drive that does not clamp flexural waves).
+    int drive_free_heave = 0;
+    /// Ice that has drifted this far past the cone axis leaves the domain, m; 0 = it stays.
+    double sink_distance = 0.0;
+    /// 1 = frictionless walls along both sides of the sheet (the ice beside it, which a finite
+    /// sheet lacks, holds it together against the cone's wedging); 0 = free sides.
+    int confined = 1;
     // cone
     double diameter = 0.5;            ///< waterline diameter D, m
     double cone_angle = 60.0;         ///< from the horizontal, deg
     double neck_diameter = 0.25;      ///< m
     double structure_friction = 0.12; ///< ice-steel, -
     int segments = 48;                ///< facets around the cone
-    // water
+    // water (core/water.hpp)
     double water_density = 1025.0;    ///< kg/m^3
-    double drag_coefficient = 0.5;    ///< -
+    double drag_coefficient = 0.5;    ///< form drag on exposed edges C_d, - (Lu et al. 2011: 0.5-1)
+    double skin_friction = 0.004;     ///< skin friction on the wetted bottom C_w, - (McPhee 1980: 0.003-0.006)
+    /// 1 = heave added mass rho_w L_a per unit area (deep water, wavelength 2 pi L_a; Squire et
+    /// al. 1996), 0 = none.
+    int added_mass = 1;
+    double added_mass_length = 0.0;   ///< L_a, m; 0 = the ice's characteristic length Lc
+    /// Absorbing bands along both sides and the rear of the domain (Israeli & Orszag 1981):
+    /// width, m (0 = none), and the damping rate at their outer edge, 1/s.
+    double sponge_width = 0.0;
+    double sponge_rate = 2.0;
     // run
     double t_end = 2.0;               ///< simulated time, s
     double dt = 0.0;                  ///< s; 0 = dt_safety x critical
@@ -87,36 +122,59 @@ struct LevelIceCone {
     int resume = 0;                   ///< 1 = continue from output_dir/checkpoint.bin
     // design-code inputs: macro properties of the DEM ice (from the virtual laboratory)
     // What the calibration achieved with the bonds above (bending E on the nominal section).
-    double flexural_strength = 49.24e3;  ///< sigma_f for ISO 19906 and Ralston, Pa
-    double youngs_modulus = 80.48e6;     ///< E for the ISO characteristic length, Pa
+    double flexural_strength = 50.58e3;  ///< sigma_f for ISO 19906 and Ralston, Pa
+    double youngs_modulus = 85.38e6;     ///< E for the ISO characteristic length, Pa
     double rubble_height = 0.0;       ///< ISO hr; 0 for a narrow cone that clears its ice, m
+
+    /// The sheets' packing: random dense, radii D/2 (1 +- 0.2), bonds across gaps up to 0.7 r,
+    /// 200 relaxation sweeps per size step (solid fraction about 0.53).
+    static PackingParams sheet_packing() {
+      PackingParams q;
+      q.packing = "random";
+      q.bond_tolerance = 0.7;
+      q.max_sweeps = 200;
+      return q;
+    }
 
     template <class V>
     void describe(V& v) {
       v("thickness", thickness, "m", io::above(0.0).upto(10.0), "level ice thickness h");
-      v("sheet_length", sheet_length, "m", io::above(0.0), "sheet length along the drift");
+      v("sheet_length", sheet_length, "m", io::above(0.0), "length of the domain's ice along the drift");
       v("sheet_width", sheet_width, "m", io::above(0.0), "sheet width across the drift");
-      v("radius", radius, "m", io::above(0.0).upto(1.0), "sphere radius");
+      v("radius", radius, "m", io::above(0.0).upto(1.0), "mean sphere radius");
       v("ice_density", ice_density, "kg/m^3", io::above(0.0), "ice density");
+      v.group("packing", packing);
       v("bond_modulus", bond_modulus, "Pa", io::above(0.0), "parallel-bond modulus");
       v("stiffness_ratio", stiffness_ratio, "-", io::above(0.0), "bond normal/shear stiffness ratio");
       v("radius_multiplier", radius_multiplier, "-", io::above(0.0).upto(1.0), "bond radius / sphere radius");
       v("tensile_strength", tensile_strength, "Pa", io::above(0.0), "bond tensile strength");
       v("shear_strength", shear_strength, "Pa", io::above(0.0), "bond shear strength");
+      v("damping_normal", damping_normal, "-", io::at_least(0.0).below(1.0), "bond dashpot damping ratio, normal");
+      v("damping_shear", damping_shear, "-", io::at_least(0.0).below(1.0), "bond dashpot damping ratio, shear");
+      v("damping_twist", damping_twist, "-", io::at_least(0.0).below(1.0), "bond dashpot damping ratio, twist");
+      v("damping_bending", damping_bending, "-", io::at_least(0.0).below(1.0), "bond dashpot damping ratio, bending");
       v("ice_friction", ice_friction, "-", io::at_least(0.0), "ice-ice friction coefficient");
       v("ice_restitution", ice_restitution, "-", io::above(0.0).upto(1.0), "ice-ice restitution");
       v("drift_speed", drift_speed, "m/s", io::above(0.0).upto(10.0), "ice drift speed");
       v("gap", gap, "m", io::at_least(0.0), "initial gap between sheet bottom and cone face");
       v("ramp_time", ramp_time, "s", io::at_least(0.0), "drift and current rise from rest over this time (0 = start at speed)");
+      v("feed_length", feed_length, "m", io::at_least(0.0), "ice behind the domain fed in as the front is consumed (0 = none)");
       v("drive_free_heave", drive_free_heave, "-", io::at_least(0).upto(1),
-        "0 = rigid driven rear rows, 1 = rear rows pushed horizontally, free to heave and turn");
+        "without feed: 0 = rigid driven rear rows, 1 = rear rows pushed horizontally, free to heave and turn");
+      v("sink_distance", sink_distance, "m", io::at_least(0.0), "ice this far past the cone axis leaves the domain (0 = never)");
+      v("confined", confined, "-", io::at_least(0).upto(1), "1 = frictionless side walls, 0 = free sides");
       v("diameter", diameter, "m", io::above(0.0), "cone waterline diameter D");
       v("cone_angle", cone_angle, "deg", io::above(0.0).below(90.0), "cone angle from the horizontal");
       v("neck_diameter", neck_diameter, "m", io::above(0.0), "neck diameter above the cone");
       v("structure_friction", structure_friction, "-", io::at_least(0.0), "ice-structure friction");
       v("segments", segments, "-", io::at_least(8).upto(1024), "facets around the cone");
       v("water_density", water_density, "kg/m^3", io::above(0.0), "water density");
-      v("drag_coefficient", drag_coefficient, "-", io::at_least(0.0), "drag coefficient");
+      v("drag_coefficient", drag_coefficient, "-", io::at_least(0.0), "form drag coefficient on exposed edges");
+      v("skin_friction", skin_friction, "-", io::at_least(0.0).below(1.0), "skin friction coefficient on the wetted bottom");
+      v("added_mass", added_mass, "-", io::at_least(0).upto(1), "1 = heave added mass rho_w L_a per unit area");
+      v("added_mass_length", added_mass_length, "m", io::at_least(0.0), "added-mass length L_a (0 = Lc of the ice)");
+      v("sponge_width", sponge_width, "m", io::at_least(0.0), "width of the absorbing bands at the sides and rear (0 = none)");
+      v("sponge_rate", sponge_rate, "1/s", io::at_least(0.0), "damping rate at the bands' outer edge");
       v("t_end", t_end, "s", io::above(0.0), "simulated time");
       v("dt", dt, "s", io::at_least(0.0), "time step (0 = automatic)");
       v("dt_safety", dt_safety, "-", io::above(0.0).upto(1.0), "fraction of the critical step");
@@ -132,35 +190,68 @@ struct LevelIceCone {
     }
   };
 
+  /// The ice's characteristic length Lc = (E h^3 / (12 rho_w g (1 - nu^2)))^(1/4), nu = 0.3, of
+  /// the design-code inputs, m (REFERENCE.md).
+  static double characteristic_length(const Params& p) {
+    return analysis::characteristic_length(p.youngs_modulus, p.thickness, p.water_density);
+  }
+  /// The heave added-mass length in use, m (0: none).
+  static double added_mass_length(const Params& p) {
+    if (!p.added_mass) return 0.0;
+    return p.added_mass_length > 0 ? p.added_mass_length : characteristic_length(p);
+  }
+
   /// Geometric checks that no single range can express; refused before any work starts.
   static void check(const Params& p) {
     auto fail = [](const std::string& m) { throw io::ParameterError(m); };
+    auto num = [](double x) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.6g", x);
+      return std::string(b);
+    };
     if (p.neck_diameter >= p.diameter)
-      fail("neck_diameter = " + std::to_string(p.neck_diameter) + " m must be below diameter = " +
-           std::to_string(p.diameter) + " m (allowed range (0, diameter))");
-    // Three HCP layers need h >= 2 r (1 + 2 sqrt(2/3)) = 5.27 r.
+      fail("neck_diameter = " + num(p.neck_diameter) + " m must be below diameter = " + num(p.diameter) +
+           " m (allowed range (0, diameter))");
+    // Flexure needs several particles through the thickness (NRL report AD1096644): at least the
+    // room of 3 HCP layers, h >= 2 r (1 + 2 sqrt(2/3)) = 5.27 r.
     if (hcp_layers(p.thickness, p.radius) < 3)
-      fail("thickness = " + std::to_string(p.thickness) + " m gives fewer than 3 HCP layers of radius " +
-           std::to_string(p.radius) + " m; allowed range [" + std::to_string(2 * p.radius * (1 + 2 * std::sqrt(2.0 / 3.0))) +
-           ", 10] m (flexure needs several particles through the thickness, NRL report AD1096644)");
+      fail("thickness = " + num(p.thickness) + " m holds fewer than 3 sphere layers of radius " + num(p.radius) +
+           " m; allowed range [" + num(2 * p.radius * (1 + 2 * std::sqrt(2.0 / 3.0))) + ", 10] m");
     if (p.sheet_width < p.diameter)
-      fail("sheet_width = " + std::to_string(p.sheet_width) + " m is narrower than the cone diameter " +
-           std::to_string(p.diameter) + " m: the sheet would not load the whole structure; allowed range [diameter, inf)");
+      fail("sheet_width = " + num(p.sheet_width) + " m is narrower than the cone diameter " + num(p.diameter) +
+           " m: the sheet would not load the whole structure; allowed range [diameter, inf)");
     const double travel = drift_distance(p, p.t_end);
     if (travel <= p.gap)
       fail("the ice sheet does not reach the structure: its drift by t_end, drift_speed x (t_end - ramp_time / 2) = " +
-           std::to_string(travel) + " m, is not above gap = " + std::to_string(p.gap) + " m");
+           num(travel) + " m, is not above gap = " + num(p.gap) + " m");
     if (p.resume && p.frame_every > 0)
-      fail("resume = 1 with frame_every = " + std::to_string(p.frame_every) +
+      fail("resume = 1 with frame_every = " + num(p.frame_every) +
            " s: a resumed run does not continue the VTK frame series; allowed: frame_every = 0 when resuming");
-    if (p.sheet_length < 8 * p.radius)
-      fail("sheet_length = " + std::to_string(p.sheet_length) + " m must be at least 8 radii");
-    // The two driven rear rows (4 radii) are rigid: they must not reach the cone face.
-    const double reach = p.sheet_length - 4 * p.radius + p.gap;
-    if (travel >= reach)
-      fail("the drift by t_end, " + std::to_string(travel) + " m, would drive the rigid rear rows of the sheet into "
-           "the cone; allowed range (gap, sheet_length - 4 radius + gap) = (" + std::to_string(p.gap) + ", " +
-           std::to_string(reach) + ") m");
+    if (p.sheet_length < 8 * p.radius) fail("sheet_length = " + num(p.sheet_length) + " m must be at least 8 radii");
+    if (p.feed_length > 0) {
+      if (p.drive_free_heave)
+        fail("drive_free_heave = 1 with feed_length = " + num(p.feed_length) +
+             " m: the fed reservoir is rigid; allowed: drive_free_heave = 0 with feed, or feed_length = 0");
+      // The reservoir must outlast the run: it drifts into the domain at the drift speed.
+      if (travel >= p.feed_length - 4 * p.radius)
+        fail("feed_length = " + num(p.feed_length) + " m cannot keep up with the drift: the ice drifts " + num(travel) +
+             " m by t_end; allowed range (" + num(travel + 4 * p.radius) + ", inf) m, or 0 for no feed");
+    } else {
+      // The two driven rear rows (4 radii) are rigid: they must not reach the cone face.
+      const double reach = p.sheet_length - 4 * p.radius + p.gap;
+      if (travel >= reach)
+        fail("the drift by t_end, " + num(travel) + " m, would drive the rigid rear rows of the sheet into the cone; "
+             "allowed range (gap, sheet_length - 4 radius + gap) = (" + num(p.gap) + ", " + num(reach) + ") m, or a feed_length");
+    }
+    if (p.sponge_width > 0 && 2 * p.sponge_width >= p.sheet_width)
+      fail("sponge_width = " + num(p.sponge_width) + " m: the bands on both sides would cover the sheet; allowed range [0, " +
+           num(p.sheet_width / 2) + ") m");
+    if (p.sponge_width > 0 && p.sponge_width >= p.sheet_length)
+      fail("sponge_width = " + num(p.sponge_width) + " m is not below sheet_length = " + num(p.sheet_length) +
+           " m: the rear band would cover the domain");
+    if (p.sink_distance > 0 && p.sink_distance <= p.diameter / 2)
+      fail("sink_distance = " + num(p.sink_distance) + " m lies inside the cone's waterline radius " + num(p.diameter / 2) +
+           " m; allowed range (" + num(p.diameter / 2) + ", inf) m, or 0");
   }
 
   /// Drift speed at time t (the linear start-up ramp), m/s, and the distance drifted by t, m.
@@ -170,6 +261,23 @@ struct LevelIceCone {
   static double drift_distance(const Params& p, double t) {
     if (p.ramp_time > 0 && t < p.ramp_time) return 0.5 * p.drift_speed * t * t / p.ramp_time;
     return p.drift_speed * (t - 0.5 * p.ramp_time);
+  }
+
+  /// Where the domain lies at the start (world x, m): the ice front, the feed line (the rear of
+  /// the domain's ice, behind which the reservoir lies) and the reservoir's rear end.
+  struct Layout {
+    double front = 0, feed = 0, reservoir_end = 0;
+    double draft = 0;  ///< (rho_i / rho_w) h, m
+  };
+  static Layout layout(const Params& p) {
+    Layout l;
+    l.draft = p.ice_density / p.water_density * p.thickness;
+    // The cone widens below the waterline: the gap is measured at the sheet's bottom face.
+    const double bottom_radius = p.diameter / 2 + l.draft / std::tan(p.cone_angle * math::pi<double> / 180);
+    l.front = -(bottom_radius + p.gap);
+    l.feed = l.front - p.sheet_length;
+    l.reservoir_end = l.feed - (p.feed_length > 0 ? p.feed_length : 0.0);
+    return l;
   }
 
   /// The cone mesh: pile below, upward-breaking cone through the waterline, neck above.
@@ -189,43 +297,83 @@ struct LevelIceCone {
     return mesh;
   }
 
-  /// Builds the floating sheet, its bonds, the driven rear boundary, the cone and the water.
+  /// A side wall: the vertical rectangle y = y0 over x in [x0, x1], z in [z0, z1], facing the sheet.
+  static geometry::TriangleMesh side_wall(const std::string& name, double y0, double x0, double x1, double z0, double z1) {
+    geometry::TriangleMesh m;
+    m.name = name;
+    m.vertices = {{x0, y0, z0}, {x1, y0, z0}, {x1, y0, z1}, {x0, y0, z1}};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    return m;
+  }
+
+  /// Builds the floating sheet and its reservoir, their bonds, the cone, the side walls and the water.
   template <class Config>
   static Simulation<Config> build(const Params& p) {
+    using T = typename Config::scalar;
     io::validate(p);
     check(p);
-    Settings<typename Config::scalar> s;
+    const Layout l = layout(p);
+    const double total = p.sheet_length + (p.feed_length > 0 ? p.feed_length : 0.0);
+    const auto sheet = floating_sheet(l.reservoir_end, -p.sheet_width / 2, total, p.sheet_width, p.thickness, p.radius,
+                                      p.packing, p.ice_density, p.water_density, 0);
+    Settings<T> s;
     s.dt = p.dt;
     s.dt_safety = p.dt_safety;
     s.water.enabled = true;
     s.water.level = 0;
     s.water.density = p.water_density;
     s.water.drag_coefficient = p.drag_coefficient;
+    s.water.skin_friction = p.skin_friction;
+    s.water.added_mass_length = added_mass_length(p);
+    if (p.sponge_width > 0) {
+      // Bands along both sides and at the rear (the feed line, or the drive rows); the front,
+      // where the cone is, stays open.
+      const double rear = p.feed_length > 0 ? l.feed : l.feed + 4 * p.radius;
+      s.water.sponge = {.width = p.sponge_width, .rate = p.sponge_rate, .x_lo = rear, .x_hi = rear + 1e6,
+                        .y_lo = -p.sheet_width / 2, .y_hi = p.sheet_width / 2, .edges = 1u | 4u | 8u};
+    }
     // The current moves with the sheet, so undisturbed ice feels no drag (drifting sheet).
-    s.water.current = {-drift_speed_at(p, 0), 0, 0};
+    s.water.current = {drift_speed_at(p, 0), 0, 0};
     Simulation<Config> sim(s);
     contact::Material ice = contact::sea_ice();
-    ice.density = p.ice_density;
+    ice.density = sheet.element_density;
     ice.friction = p.ice_friction;
     ice.restitution = p.ice_restitution;
     ice.youngs_modulus = p.bond_modulus;
     const unsigned m_ice = sim.add_material(ice);
     const unsigned m_steel = sim.add_material(contact::steel());
     sim.set_pair(m_ice, m_steel, p.structure_friction, p.ice_restitution);
+    const unsigned m_side = sim.add_material(contact::steel());
+    sim.set_pair(m_ice, m_side, 0.0, p.ice_restitution);
 
-    auto x = hcp_packing({p.sheet_length, p.sheet_width, p.thickness, p.radius});
-    const double shift = floating_shift(x, p.radius, p.ice_density, p.water_density, 0);
-    // The cone widens below the waterline: the gap is measured at the sheet's bottom face.
-    const double bottom_radius = p.diameter / 2 + std::max(0.0, -shift) / std::tan(p.cone_angle * math::pi<double> / 180);
-    const double x0 = bottom_radius + p.gap + p.sheet_length / 2;
-    const double rear = p.sheet_length / 2 - 4 * p.radius;  // the last two rows are driven
-    for (const auto& q : x) {
-      const Index i = sim.add_element({q.x + x0, q.y, q.z + shift}, p.radius, m_ice, {-drift_speed_at(p, 0), 0, 0});
-      if (q.x > rear) sim.prescribe(i, true, p.drive_free_heave == 0, p.drive_free_heave == 1);
+    const Index first = add_floating_sheet(sim, sheet, m_ice, {drift_speed_at(p, 0), 0, 0});
+    // The drive: the reservoir behind the feed line, or without feed the last two rows.
+    const double drive_to = p.feed_length > 0 ? l.feed : l.feed + 4 * p.radius;
+    for (std::size_t k = 0; k < sheet.packing.size(); ++k) {
+      if (!(sheet.packing.x[k].x < drive_to)) continue;
+      const Index i = first + static_cast<Index>(k);
+      if (p.drive_free_heave)
+        sim.prescribe(i, true, false, true);
+      else
+        sim.make_dormant(i);
     }
-    sim.set_bond_params({p.bond_modulus, p.stiffness_ratio, p.radius_multiplier, p.tensile_strength, p.shear_strength});
-    sim.bond_neighbours(1e-6);
+    sim.set_bond_params({.modulus = T(p.bond_modulus),
+                         .stiffness_ratio = T(p.stiffness_ratio),
+                         .radius_multiplier = T(p.radius_multiplier),
+                         .tensile_strength = T(p.tensile_strength),
+                         .shear_strength = T(p.shear_strength),
+                         .damping_normal = T(p.damping_normal),
+                         .damping_shear = T(p.damping_shear),
+                         .damping_twist = T(p.damping_twist),
+                         .damping_bending = T(p.damping_bending)});
+    sim.bond_neighbours(p.packing.bond_tolerance + sheet.packing.bond_gap);
     sim.add_wall(cone_mesh(p), m_steel);
+    if (p.confined) {
+      const double x0 = l.reservoir_end - 1.0, x1 = p.diameter / 2 + std::max(p.sink_distance, 2.0 * p.diameter) + 1.0;
+      const double z0 = -2 * p.thickness - p.diameter, z1 = 2 * p.thickness + p.diameter;
+      sim.add_wall(side_wall("side_left", -p.sheet_width / 2, x0, x1, z0, z1), m_side);
+      sim.add_wall(side_wall("side_right", p.sheet_width / 2, x0, x1, z0, z1), m_side);
+    }
     sim.initialize();
     return sim;
   }
@@ -265,20 +413,41 @@ struct LevelIceCone {
     return {iso_load.total, analysis::ralston_cone(ral).total, iso_load.characteristic_length};
   }
 
-  /// Load statistics, spectrum and design-code loads of one run.
+  /// Load statistics, spectrum, cracks and design-code loads of one run.
   struct Summary {
+    /// Ice load on the cone in the drift direction, N, after first contact (and the start-up
+    /// ramp) plus a quarter of the rest: from steady_from to the end.
     analysis::LoadStatistics fx;
-    double steady_from = 0;       ///< start of the analysed window, s
-    double dominant_frequency = 0;///< Hz
-    double breaking_length = 0;   ///< v / f, m
+    double steady_from = 0;        ///< s
+    /// The same over the window: those samples while the intact ice between the farthest crack
+    /// and the rear boundary is at least 3 Lc long (a sheet cracked far out is no longer level
+    /// ice); empty (window_s = 0) when it never was, for at least 16 samples.
+    analysis::LoadStatistics fx_window;
+    double window_s = 0;           ///< length of the window, s (its samples need not be contiguous)
+    double lc = 0;                 ///< characteristic length of the ice, m
+    double intact_min = 0;         ///< shortest intact length after first contact, m
+    double intact_end = 0;         ///< intact length at the end, m
+    /// Hz, Welch PSD of the longest contiguous part of the window, or of the load after
+    /// steady_from when that part is shorter than a quarter of it (spectrum_of_window says which).
+    double dominant_frequency = 0;
+    bool spectrum_of_window = false;
+    double breaking_length = 0;    ///< v / f, m
     /// Where the ice fails, from the break log: distances of the tensile bond breaks of the
-    /// steady window from the waterline circle (the cone axis is z through the origin), m. A
-    /// flexural crack opens in tension; NaN with fewer than 4 such breaks.
+    /// window from the waterline circle (the cone axis is z through the origin), m. A flexural
+    /// crack opens in tension; NaN with fewer than 4 such breaks.
     std::size_t tensile_breaks = 0;
     double break_distance_p25 = std::numeric_limits<double>::quiet_NaN();
     double break_distance_median = std::numeric_limits<double>::quiet_NaN();
     double break_distance_p75 = std::numeric_limits<double>::quiet_NaN();
-    double iso = 0, ralston = 0;  ///< horizontal design loads, N
+    /// Cracks of the whole run (analysis/break_log.hpp), those that reach a side or the rear.
+    std::size_t cracks = 0, cracks_to_boundary = 0;
+    double longest_crack = 0;      ///< m
+    /// Load events of the window (after steady_from when there is none) whose ending crack was
+    /// found, and the median of their
+    /// breaking lengths (distance of that crack from the cone), m.
+    std::size_t events = 0;
+    double event_breaking_length = std::numeric_limits<double>::quiet_NaN();
+    double iso = 0, ralston = 0;   ///< horizontal design loads, N
     std::size_t broken = 0, bonds = 0;
     double wall_s = 0;       ///< wall time of this run's steps (since the resume, when resumed), s
     double simulated_s = 0;  ///< simulated time those steps covered, s
@@ -288,7 +457,7 @@ struct LevelIceCone {
   /// Keys a resumed run may change: how long and how it runs, not what it simulates.
   static bool run_control(const std::string& key) {
     return key == "t_end" || key == "resume" || key == "wall_limit" || key == "checkpoint_every" ||
-           key == "frame_every" || key == "output_dir";
+           key == "frame_every" || key == "output_dir" || key == "packing.cache";
   }
   /// A resumed run must simulate what the run that wrote the checkpoint simulated (its
   /// params.cfg): the simulation's fingerprint cannot see the ramp, the drift speed or the
@@ -307,12 +476,35 @@ struct LevelIceCone {
                                "; only t_end, wall_limit, checkpoint_every, frame_every and output_dir may change");
   }
 
+  /// The frame of the break-log analysis: ice drifting as the drive, the cone, the domain's
+  /// sides and rear (the feed line, or the front of the driven rows).
+  static analysis::BreakLogFrame break_frame(const Params& p) {
+    const Layout l = layout(p);
+    analysis::BreakLogFrame f;
+    f.drift = [p](double t) { return drift_distance(p, t); };
+    f.link_distance = 3 * p.radius;  // neighbouring broken bonds along a crack lie about D apart
+    f.link_time = 0.1 * nominal_breaking_period(p);
+    f.structure_radius = p.diameter / 2;
+    f.half_width = p.sheet_width / 2;
+    const double rear0 = p.feed_length > 0 ? l.feed : l.feed + 4 * p.radius;
+    const bool fed = p.feed_length > 0;
+    f.rear = [p, rear0, fed](double t) { return fed ? rear0 : rear0 + drift_distance(p, t); };
+    f.boundary_margin = 2 * p.radius;
+    return f;
+  }
+  /// v / (K h) with K = 5, the middle of the design range: the time scale of the breaking cycles, s.
+  static double nominal_breaking_period(const Params& p) { return 5 * p.thickness / p.drift_speed; }
+
   /// Runs to t_end writing loads.csv, breaks.csv, VTK frames and plots into output_dir.
   template <class Sim>
   static Summary run(Sim& sim, const Params& p, std::ostream& log = std::cout) {
+    using T = typename Sim::T;
     namespace fs = std::filesystem;
     const fs::path dir = p.output_dir;
     const fs::path checkpoint = dir / "checkpoint.bin";
+    const Layout l = layout(p);
+    const auto frame = break_frame(p);
+    const double lc = characteristic_length(p);
     // A resumed run restores the simulation and reads back the records up to the checkpoint
     // before it writes anything: a wrong checkpoint leaves the folder as it was.
     std::vector<std::vector<double>> kept_loads, kept_breaks;
@@ -334,26 +526,38 @@ struct LevelIceCone {
       std::ofstream cfg(dir / "params.cfg");
       io::write_config(cfg, p);
     }
-    log << "level ice on a cone: " << sim.size() << " spheres (" << hcp_layers(p.thickness, p.radius)
-        << " HCP layers), " << sim.bond_count() << " bonds, dt = " << sim.dt() << " s (critical " << sim.critical_time_step()
-        << " s, " << sim.time_step_limit() << ")\n";
+    log << "level ice on a cone: " << sim.size() << " spheres (" << sim.live_count() << " in the domain, the rest in its feed), "
+        << sim.bond_count() << " bonds, " << p.packing.packing << " packing, h / D = " << p.thickness / (2 * p.radius)
+        << ", Lc = " << lc << " m\n  dt = " << sim.dt() << " s (critical " << sim.critical_time_step() << " s, "
+        << sim.time_step_limit() << ")\n";
     if (p.resume) log << "resumed from " << checkpoint.string() << " at t = " << sim.time() << " s (step " << sim.step_count() << ")\n";
-    io::CsvWriter loads(dir / "loads.csv", {"t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "broken_bonds", "kinetic_energy"});
+    io::CsvWriter loads(dir / "loads.csv",
+                        {"t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "broken_bonds", "kinetic_energy", "intact_length"});
     io::CsvWriter breaks(dir / "breaks.csv", {"t", "x", "y", "z", "mode", "i", "j"});
-    std::vector<double> t_series, fx_series;
-    std::vector<std::pair<double, double>> tensile;  // (time, distance from the waterline circle) of tension breaks
+    std::vector<double> t_series, fx_series, intact_series;
+    std::vector<analysis::BreakRecord> break_log;
+    // The farthest crack in the ice's frame (x - drift), m: the intact sheet ends there.
+    double farthest = std::numeric_limits<double>::infinity();
     auto record_break = [&](const std::vector<double>& row) {
       breaks.row(row);
-      if (row[4] == double(int(bonds::BreakMode::tension))) tensile.emplace_back(row[0], std::hypot(row[1], row[2]) - p.diameter / 2);
+      break_log.push_back({row[0], row[1], row[2], row[3], int(row[4])});
+      farthest = std::min(farthest, row[1] - drift_distance(p, row[0]));
+    };
+    // Intact length at time t: from the rear boundary to the farthest crack or the ice front.
+    auto intact_length = [&](double t) {
+      const double d = drift_distance(p, t);
+      const double rear = p.feed_length > 0 ? l.feed : l.feed + 4 * p.radius + d;
+      const double front = std::min({l.front + d, -p.diameter / 2, farthest + d});
+      return std::max(0.0, front - rear);
     };
     auto record_load = [&](const std::vector<double>& row) {
       loads.row(row);
       t_series.push_back(row[0]);
-      // The ice pushes the cone in -x (the drift direction): report the load as positive.
-      fx_series.push_back(-row[1]);
+      fx_series.push_back(row[1]);  // the ice drifts in +x and pushes the cone in +x
+      intact_series.push_back(row[9]);
     };
-    for (const auto& row : kept_loads) record_load(row);
     for (const auto& row : kept_breaks) record_break(row);
+    for (const auto& row : kept_loads) record_load(row);
     std::unique_ptr<io::FrameWriter> frames;
     if (p.frame_every > 0) frames = std::make_unique<io::FrameWriter>(dir / "vtk");
     io::ProgressReporter progress(log, p.t_end);
@@ -365,18 +569,23 @@ struct LevelIceCone {
     const std::uint64_t first_step = sim.step_count();
     std::uint64_t last_break_scan = sim.step_count();
     bool stopped = false;
+    const T big = std::numeric_limits<T>::max();
     const auto t0 = std::chrono::steady_clock::now();
     if (frame_steps) frames->write(sim);
     progress.update(double(sim.time()), sim.step_count());
     for (std::uint64_t k = first_step + 1; k <= total; ++k) {
       if (p.ramp_time > 0 && double(sim.time()) < p.ramp_time) {
-        // The driven rear rows and the current follow the ramp; the ice between is pushed.
+        // The driven reservoir and the current follow the ramp; the ice between is pushed.
         const double v = drift_speed_at(p, double(sim.time()) + double(sim.dt()));
-        sim.set_prescribed_velocity({-v, 0, 0});
-        sim.set_water_current({-v, 0, 0});
+        sim.set_prescribed_velocity({T(v), 0, 0});
+        sim.set_water_current({T(v), 0, 0});
       }
       sim.step();
       if (k % sample_steps == 0) {
+        // The reservoir's ice that has crossed the feed line joins the domain; ice that has
+        // drifted past the sink leaves it.
+        if (p.feed_length > 0) sim.release({T(l.feed), -big, -big}, {big, big, big});
+        if (p.sink_distance > 0) sim.retire_outside({-big, -big, -big}, {T(p.sink_distance), big, big});
         const auto load = sim.wall_load(0);
         const auto e = sim.energies();
         for (const auto& b : sim.breaks_since(last_break_scan + 1))
@@ -384,10 +593,11 @@ struct LevelIceCone {
                         double(b.i), double(b.j)});
         last_break_scan = sim.step_count();
         // Ice load on the structure, N and N m about the cone axis at the waterline.
-        record_load({double(sim.time()), double(load.force.x), double(load.force.y), double(load.force.z),
-                     double(load.moment.x), double(load.moment.y), double(load.moment.z), double(sim.broken_bond_count()),
-                     double(e.kinetic_translation + e.kinetic_rotation)});
-        progress.update(double(sim.time()), sim.step_count());
+        const double t = double(sim.time());
+        record_load({t, double(load.force.x), double(load.force.y), double(load.force.z), double(load.moment.x),
+                     double(load.moment.y), double(load.moment.z), double(sim.broken_bond_count()),
+                     double(e.kinetic_translation + e.kinetic_rotation), intact_length(t)});
+        progress.update(t, sim.step_count());
         // Checkpoints fall on sample steps, so that the records end exactly where they do.
         const bool out_of_time =
             p.wall_limit > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= p.wall_limit;
@@ -414,45 +624,107 @@ struct LevelIceCone {
     out.stopped_at = stopped ? double(sim.time()) : 0.0;
     out.broken = sim.broken_bond_count();
     out.bonds = sim.bond_count();
-    // Steady window: from first contact (or the end of the ramp, if later) plus a quarter of the
-    // remaining time (the first breaking cycle builds up the load), to the end.
+    out.lc = lc;
+    // Window: from first contact (or the end of the ramp, if later) plus a quarter of the rest,
+    // where the intact length is at least 3 Lc.
     std::size_t first = 0;
     while (first < fx_series.size() && (fx_series[first] <= 0 || t_series[first] < p.ramp_time)) ++first;
     const std::size_t start = first + (fx_series.size() - std::min(first, fx_series.size())) / 4;
-    std::vector<double> steady(fx_series.begin() + std::min(start, fx_series.size()), fx_series.end());
     out.steady_from = start < t_series.size() ? t_series[start] : p.t_end;
-    if (steady.size() >= 16) {
-      out.fx = analysis::load_statistics(steady);
+    out.intact_min = std::numeric_limits<double>::infinity();
+    for (std::size_t k = first; k < intact_series.size(); ++k) out.intact_min = std::min(out.intact_min, intact_series[k]);
+    if (!(out.intact_min < std::numeric_limits<double>::infinity())) out.intact_min = 0;
+    out.intact_end = intact_series.empty() ? 0.0 : intact_series.back();
+    // The window's samples, and its longest contiguous stretch for the spectrum.
+    std::vector<double> steady, steady_t, run_fx;
+    std::size_t best_begin = 0, best_len = 0, run_begin = 0;
+    bool in_run = false;
+    for (std::size_t k = start; k <= fx_series.size(); ++k) {
+      const bool valid = k < fx_series.size() && intact_series[k] >= 3 * lc;
+      if (valid) {
+        steady.push_back(fx_series[k]);
+        steady_t.push_back(t_series[k]);
+        if (!in_run) run_begin = k;
+        in_run = true;
+      } else if (in_run) {
+        if (k - run_begin > best_len) {
+          best_len = k - run_begin;
+          best_begin = run_begin;
+        }
+        in_run = false;
+      }
+    }
+    if (steady.size() < 16) steady.clear();
+    out.window_s = double(steady.size()) * p.sample_every;
+    const double fs_hz = 1.0 / (double(sample_steps) * double(sim.dt()));
+    if (!steady.empty()) out.fx_window = analysis::load_statistics(steady);
+    const std::size_t after = fx_series.size() - std::min(start, fx_series.size());
+    if (after >= 16) out.fx = analysis::load_statistics(std::vector<double>(fx_series.begin() + start, fx_series.end()));
+    out.spectrum_of_window = best_len >= 16 && 4 * best_len >= after;
+    if (!out.spectrum_of_window) {
+      best_begin = start;
+      best_len = after;
+    }
+    if (best_len >= 16) {
+      run_fx.assign(fx_series.begin() + best_begin, fx_series.begin() + best_begin + best_len);
       std::size_t seg = 8;
-      while (seg * 2 <= steady.size() / 2) seg *= 2;
-      const auto psd = analysis::welch_psd(steady, 1.0 / (double(sample_steps) * double(sim.dt())), {seg, 0.5, analysis::Window::hann});
-      out.dominant_frequency = analysis::dominant_frequency(psd, 1.0 / (double(steady.size()) * p.sample_every));
+      while (seg * 2 <= run_fx.size() / 2) seg *= 2;
+      const auto psd = analysis::welch_psd(run_fx, fs_hz, {seg, 0.5, analysis::Window::hann});
+      out.dominant_frequency = analysis::dominant_frequency(psd, 1.0 / (double(run_fx.size()) * p.sample_every));
       out.breaking_length = out.dominant_frequency > 0 ? p.drift_speed / out.dominant_frequency : 0;
       io::CsvWriter psd_csv(dir / "psd.csv", {"f", "psd"});
       for (std::size_t k = 0; k < psd.frequency.size(); ++k) psd_csv.row({psd.frequency[k], psd.psd[k]});
       psd_csv.flush();
-      log << "PSD: Welch, " << psd.window << " window, " << seg << " samples per segment, 50 % overlap\n";
+      log << "PSD: Welch, " << psd.window << " window, " << seg << " samples per segment, 50 % overlap, over "
+          << double(run_fx.size()) * p.sample_every << " s "
+          << (out.spectrum_of_window ? std::string("of the window") : "after t = " + std::to_string(out.steady_from) + " s")
+          << "\n";
     }
     std::vector<double> dist;
-    for (const auto& [t, d] : tensile)
-      if (t >= out.steady_from) dist.push_back(d);
+    for (const auto& b : break_log)
+      if (b.mode == int(bonds::BreakMode::tension) && b.t >= out.steady_from) dist.push_back(std::hypot(b.x, b.y) - p.diameter / 2);
     out.tensile_breaks = dist.size();
     if (dist.size() >= 4) {
       out.break_distance_p25 = analysis::quantile(dist, 0.25);
       out.break_distance_median = analysis::quantile(dist, 0.5);
       out.break_distance_p75 = analysis::quantile(dist, 0.75);
     }
+    const auto cracks = analysis::crack_clusters(break_log, frame);
+    out.cracks = cracks.size();
+    for (const auto& c : cracks) {
+      out.cracks_to_boundary += c.reaches_boundary;
+      out.longest_crack = std::max(out.longest_crack, c.length);
+    }
+    {
+      // Load events of the window, or after steady_from when there is none.
+      std::vector<double> et = steady_t, ef = steady;
+      if (ef.empty() && after >= 16) {
+        et.assign(t_series.begin() + start, t_series.end());
+        ef.assign(fx_series.begin() + start, fx_series.end());
+      }
+      std::vector<double> lengths;
+      for (const auto& e : analysis::load_events(et, ef, cracks, 1.0, 0.25 * nominal_breaking_period(p)))
+        if (e.found) lengths.push_back(e.breaking_length);
+      out.events = lengths.size();
+      if (!lengths.empty()) out.event_breaking_length = analysis::quantile(lengths, 0.5);
+    }
     const DesignLoads codes = design_loads(p);
     out.iso = codes.iso;
     out.ralston = codes.ralston;
 
-    io::plot_png(io::PlotSpec{.csv = dir / "loads.csv", .x = "t", .y = {"Fx", "Fz"}, .titles = {"Fx", "Fz"},
-                              .title = "ice load on the cone", .x_label = "time [s]", .y_label = "force on the cone [N]",
-                              .png = dir / "loads.png"});
-    if (fs::exists(dir / "psd.csv"))
-      io::plot_png(io::PlotSpec{.csv = dir / "psd.csv", .x = "f", .y = {"psd"}, .titles = {"Welch PSD of -Fx"},
+    io::plot_png(io::PlotSpec{.csv = dir / "loads.csv", .x = "t", .y = {"Fx", "Fz"},
+                              .titles = {"Fx (drift direction)", "Fz (vertical)"}, .title = "ice load on the cone",
+                              .x_label = "time [s]", .y_label = "ice load on the cone [N]", .png = dir / "loads.png"});
+    if (fs::exists(dir / "psd.csv")) {
+      // Log frequency over the band that matters, about 0.05-50 Hz at full scale: an eighth of
+      // the breaking band's lower end to 80 times its upper end.
+      const double f_lo = analysis::breaking_frequency(p.drift_speed, p.thickness, 7.0),
+                   f_hi = analysis::breaking_frequency(p.drift_speed, p.thickness, 4.0);
+      io::plot_png(io::PlotSpec{.csv = dir / "psd.csv", .x = "f", .y = {"psd"}, .titles = {"Welch PSD of Fx"},
                                 .title = "power spectral density of the horizontal load", .x_label = "frequency [Hz]",
-                                .y_label = "PSD [N^2/Hz]", .png = dir / "psd.png", .log_y = true});
+                                .y_label = "PSD [N^2/Hz]", .png = dir / "psd.png", .log_x = true, .log_y = true,
+                                .bands = {{f_lo, f_hi, "v / (K h), K = 4-7"}}, .x_min = f_lo / 8, .x_max = f_hi * 80});
+    }
     return out;
   }
 
@@ -464,19 +736,41 @@ struct LevelIceCone {
         s.stopped_at > 0 ? "stopped by wall_limit at t = " + std::to_string(s.stopped_at) + " s of t_end = " +
                                std::to_string(p.t_end) + " s; checkpoint saved, resume=1 continues\n"
                          : std::string();
-    char buf[1536];
+    char buf[3072];
     std::snprintf(buf, sizeof buf,
-                  "horizontal ice load (t >= %.3f s): mean %.4g N, std %.4g N, max %.4g N, mean of peaks %.4g N (%zu peaks)\n"
+                  "horizontal ice load after first contact (t >= %.3f s): mean %.4g N, std %.4g N, max %.4g N, mean of peaks "
+                  "%.4g N (%zu peaks)\n"
                   "ISO 19906 (Croasdale): %.4g N   Ralston: %.4g N   (sigma_f = %.3g Pa, E = %.3g Pa, hr = %.3g m)\n"
-                  "dominant frequency %.3f Hz; breaking length v/f = %.3f m = %.2f h (design range K = 4-7: %.3f-%.3f Hz)\n"
-                  "tensile bond breaks in that window: %zu, distance from the waterline circle: median %.3f m = %.2f h "
-                  "(quartiles %.3f-%.3f m)\n"
-                  "broken bonds %zu of %zu; wall time %.1f s for %.3f s simulated (%.1f s per simulated s)\n%s",
+                  "max / ISO = %.3f, mean / ISO = %.3f, mean of peaks / ISO = %.3f\n",
                   s.steady_from, s.fx.mean, s.fx.std_dev, s.fx.max, s.fx.peak_mean, s.fx.peak_count, s.iso, s.ralston,
-                  p.flexural_strength, p.youngs_modulus, p.rubble_height, s.dominant_frequency, s.breaking_length, k,
+                  p.flexural_strength, p.youngs_modulus, p.rubble_height, s.fx.max / s.iso, s.fx.mean / s.iso,
+                  s.fx.peak_mean / s.iso);
+    os << buf;
+    if (s.window_s > 0)
+      std::snprintf(buf, sizeof buf,
+                    "window (intact ice >= 3 Lc = %.3f m), %.3f s: mean %.4g N, max %.4g N, mean of peaks %.4g N (%zu peaks); "
+                    "max / ISO = %.3f, mean / ISO = %.3f\n",
+                    3 * s.lc, s.window_s, s.fx_window.mean, s.fx_window.max, s.fx_window.peak_mean, s.fx_window.peak_count,
+                    s.fx_window.max / s.iso, s.fx_window.mean / s.iso);
+    else
+      std::snprintf(buf, sizeof buf,
+                    "no window: the intact ice was never 3 Lc = %.3f m long after first contact (shortest %.3f m, at the end "
+                    "%.3f m); the loads above are those of a sheet too short to stand for level ice\n",
+                    3 * s.lc, s.intact_min, s.intact_end);
+    os << buf;
+    std::snprintf(buf, sizeof buf,
+                  "dominant frequency %.3f Hz (%s); breaking length v/f = %.3f m = %.2f h (design range K = 4-7: %.3f-%.3f Hz)\n"
+                  "cracks: %zu, reaching a side or the rear: %zu, longest %.3f m; load events with their crack: %zu, "
+                  "breaking length (median) %.3f m = %.2f h\n"
+                  "tensile bond breaks after t = %.3f s: %zu, distance from the waterline circle: median %.3f m = %.2f h "
+                  "(quartiles %.3f-%.3f m)\n"
+                  "broken bonds %zu of %zu (%.1f %%); wall time %.1f s for %.3f s simulated (%.1f s per simulated s)\n%s",
+                  s.dominant_frequency, s.spectrum_of_window ? "of the window" : "after first contact", s.breaking_length, k,
                   analysis::breaking_frequency(p.drift_speed, p.thickness, 7.0),
-                  analysis::breaking_frequency(p.drift_speed, p.thickness, 4.0), s.tensile_breaks, s.break_distance_median,
-                  s.break_distance_median / p.thickness, s.break_distance_p25, s.break_distance_p75, s.broken, s.bonds,
+                  analysis::breaking_frequency(p.drift_speed, p.thickness, 4.0), s.cracks, s.cracks_to_boundary,
+                  s.longest_crack, s.events, s.event_breaking_length, s.event_breaking_length / p.thickness, s.steady_from,
+                  s.tensile_breaks, s.break_distance_median, s.break_distance_median / p.thickness, s.break_distance_p25,
+                  s.break_distance_p75, s.broken, s.bonds, s.bonds ? 100.0 * double(s.broken) / double(s.bonds) : 0.0,
                   s.wall_s, s.simulated_s, s.simulated_s > 0 ? s.wall_s / s.simulated_s : 0.0, stopped.c_str());
     os << buf;
     if (s.stopped_at > 0) return 0;  // a part of a longer run: judged when it is complete

@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -30,6 +34,9 @@ struct PackingParams {
   int seed = 1;                  ///< random: seed of the deterministic generator (std::mt19937_64)
   int max_sweeps = 4000;         ///< random: overlap-relaxation sweeps at the final size before giving up
   double bond_tolerance = 0.05;  ///< bond pairs whose gap is below this fraction of the smaller radius, -
+  /// random: folder where generated packings are kept and found again (a large sheet takes
+  /// minutes to pack; a packing read back is the one its parameters make, bit for bit); "" = none
+  std::string cache;
 
   template <class V>
   void describe(V& v) {
@@ -41,6 +48,7 @@ struct PackingParams {
     v("seed", seed, "-", io::range(0, 2147483647), "random: generator seed");
     v("max_sweeps", max_sweeps, "-", io::range(10, 1000000), "random: relaxation sweeps at full size");
     v("bond_tolerance", bond_tolerance, "-", io::at_least(0.0).below(1.0), "bond gap tolerance / smaller radius");
+    v("cache", cache, "", "random: folder that keeps generated packings (empty: none)");
   }
 };
 
@@ -297,13 +305,97 @@ inline double relax_sweep(std::vector<math::Vec3<double>>& x, const std::vector<
   return s;
 }
 
+namespace detail {
+
+/// File of a cached random packing: FNV-1a over everything random_specimen reads.
+inline std::filesystem::path packing_cache_file(const math::Vec3<double>& lo, const math::Vec3<double>& size, double diameter,
+                                                const PackingParams& p) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  const std::uint32_t version = 1;
+  mix(&version, sizeof version);
+  for (int c = 0; c < 3; ++c) {
+    mix(&lo[c], sizeof(double));
+    mix(&size[c], sizeof(double));
+  }
+  mix(&diameter, sizeof diameter);
+  mix(&p.size_spread, sizeof p.size_spread);
+  mix(&p.solid_fraction, sizeof p.solid_fraction);
+  mix(&p.seed, sizeof p.seed);
+  mix(&p.max_sweeps, sizeof p.max_sweeps);
+  char name[40];
+  std::snprintf(name, sizeof name, "packing-%016llx.bin", static_cast<unsigned long long>(h));
+  return std::filesystem::path(p.cache) / name;
+}
+
+/// The cached packing, if the file holds one; nothing for a missing or unreadable file.
+inline std::optional<Specimen> read_cached_packing(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  char magic[8] = {};
+  std::uint64_t n = 0;
+  Specimen s;
+  in.read(magic, 8);
+  in.read(reinterpret_cast<char*>(&n), sizeof n);
+  if (!in || std::string(magic, 8) != std::string("icedemP1", 8) || n > (1ull << 32)) return std::nullopt;
+  s.x.resize(n);
+  s.radius.resize(n);
+  in.read(reinterpret_cast<char*>(s.x.data()), std::streamsize(n * sizeof(math::Vec3<double>)));
+  in.read(reinterpret_cast<char*>(s.radius.data()), std::streamsize(n * sizeof(double)));
+  double meta[3];
+  in.read(reinterpret_cast<char*>(meta), sizeof meta);
+  in.read(reinterpret_cast<char*>(&s.sweeps), sizeof s.sweeps);
+  if (!in) return std::nullopt;
+  s.solid_fraction = meta[0];
+  s.max_overlap = meta[1];
+  s.bond_gap = meta[2];
+  return s;
+}
+
+/// Writes the packing beside its cache file and renames it over: a reader never sees half a file.
+inline void write_cached_packing(const std::filesystem::path& file, const Specimen& s) {
+  std::filesystem::create_directories(file.parent_path());
+  const auto tmp = std::filesystem::path(file.string() + ".tmp");
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    const std::uint64_t n = s.size();
+    const double meta[3] = {s.solid_fraction, s.max_overlap, s.bond_gap};
+    out.write("icedemP1", 8);
+    out.write(reinterpret_cast<const char*>(&n), sizeof n);
+    out.write(reinterpret_cast<const char*>(s.x.data()), std::streamsize(n * sizeof(math::Vec3<double>)));
+    out.write(reinterpret_cast<const char*>(s.radius.data()), std::streamsize(n * sizeof(double)));
+    out.write(reinterpret_cast<const char*>(meta), sizeof meta);
+    out.write(reinterpret_cast<const char*>(&s.sweeps), sizeof s.sweeps);
+    out.flush();
+    if (!out) throw std::runtime_error("packing cache: cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace detail
+
 /// The specimen of packing p in the box [lo, lo + size] for spheres of (mean) diameter D (for
-/// the jittered lattice: its spacing).
+/// the jittered lattice: its spacing). A random packing is read from p.cache when it is there.
 [[nodiscard]] inline Specimen make_specimen(const math::Vec3<double>& lo, const math::Vec3<double>& size, double diameter,
                                             const PackingParams& p) {
   if (p.packing == "hcp") return hcp_specimen(lo, size, diameter);
   if (p.packing == "jittered") return jittered_specimen(lo, size, diameter, p);
-  if (p.packing == "random") return random_specimen(lo, size, diameter, p);
+  if (p.packing == "random") {
+    if (p.cache.empty()) return random_specimen(lo, size, diameter, p);
+    const auto file = detail::packing_cache_file(lo, size, diameter, p);
+    if (auto cached = detail::read_cached_packing(file)) {
+      cached->lo = lo;
+      cached->hi = lo + size;
+      cached->method = "random dense packing read from " + file.string();
+      return *cached;
+    }
+    Specimen s = random_specimen(lo, size, diameter, p);
+    detail::write_cached_packing(file, s);
+    return s;
+  }
   throw std::invalid_argument("packing = " + p.packing + " is not one of {hcp, jittered, random}");
 }
 

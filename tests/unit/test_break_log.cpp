@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// Break-log analysis on a synthetic log: cracks, their length, direction, distance and reach,
+// and the breaking length of each load event.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "icedem/analysis/break_log.hpp"
+
+namespace {
+
+using icedem::analysis::BreakRecord;
+constexpr double pi = 3.14159265358979323846;
+
+/// Ice drifting in +x at 0.5 m/s against a cone of waterline radius 0.25 m in a 1.4 m wide domain
+/// whose rear is 3.2 m behind the cone axis. Three cracks and some noise:
+///  A: radial, along -x from the cone, 20 breaks 0.02 m apart, at t = 1.000-1.019 s;
+///  B: circumferential, 0.6 m from the cone, 41 breaks from -40 to 40 deg, at t = 2 s;
+///  C: across the sheet at x = -3 m, from y = 0.2 m to the side wall, at t = 3 s;
+///  a shear break beside A (not a crack) and a tensile break where A was, but 0.5 s later.
+std::vector<BreakRecord> synthetic_log() {
+  std::vector<BreakRecord> log;
+  for (int k = 0; k < 20; ++k) log.push_back({1.0 + 0.001 * k, -(0.25 + 0.02 * k), 0.0, -0.05, 1});
+  for (int k = 0; k <= 40; ++k) {
+    const double a = (-40.0 + 2.0 * k) * pi / 180, rho = 0.25 + 0.6;
+    log.push_back({2.0, -rho * std::cos(a), rho * std::sin(a), -0.05, 1});
+  }
+  for (int k = 0; k <= 14; ++k) log.push_back({3.0, -3.0, 0.2 + 0.035 * k, -0.05, 1});
+  log.push_back({1.005, -0.3, 0.01, -0.05, 2});
+  log.push_back({1.5, -0.35 + 0.25, 0.0, -0.05, 1});  // A's ice has drifted 0.25 m by then
+  return log;
+}
+
+icedem::analysis::BreakLogFrame frame() {
+  icedem::analysis::BreakLogFrame f;
+  f.drift = [](double t) { return 0.5 * t; };
+  f.link_distance = 0.05;
+  f.link_time = 0.05;
+  f.structure_radius = 0.25;
+  f.half_width = 0.7;
+  f.rear = [](double t) { return -3.2 + 0.0 * t; };
+  f.boundary_margin = 0.02;
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("break log: tensile breaks linked in the drifting ice form cracks with their length, direction and distance") {
+  const auto cracks = icedem::analysis::crack_clusters(synthetic_log(), frame());
+  REQUIRE(cracks.size() == 4);  // A, the late break, B, C
+  const auto& a = cracks[0];
+  CHECK(a.breaks == 20);
+  // Points 0.02 m apart in the world drift 0.0005 m per break: 19 x 0.0205 m in the ice, plus
+  // one link distance.
+  CHECK(a.length == doctest::Approx(19 * 0.0205 + 0.05).epsilon(1e-9));
+  CHECK((a.direction < 1e-9 || a.direction > 180 - 1e-9));
+  CHECK(a.distance_min == doctest::Approx(0.0));
+  CHECK(a.distance_median == doctest::Approx(0.19));
+  CHECK(!a.reaches_boundary);
+  CHECK(cracks[1].breaks == 1);  // the same ice, 0.5 s later: another crack
+  const auto& b = cracks[2];
+  CHECK(b.breaks == 41);
+  CHECK(b.direction == doctest::Approx(90.0).epsilon(1e-6));
+  // Chord of the arc along y, 2 x 0.85 sin 40 deg, plus one link distance.
+  CHECK(b.length == doctest::Approx(2 * 0.85 * std::sin(40 * pi / 180) + 0.05).epsilon(1e-9));
+  CHECK(b.distance_median == doctest::Approx(0.6).epsilon(1e-9));
+  CHECK(!b.reaches_boundary);
+  const auto& c = cracks[3];
+  CHECK(c.breaks == 15);
+  CHECK(c.reaches_boundary);  // its last break lies at y = 0.69 m, within 0.02 m of the side
+  CHECK(c.direction == doctest::Approx(90.0).epsilon(1e-6));
+}
+
+TEST_CASE("break log: each load event's breaking length is the distance of the crack that ends it") {
+  const auto cracks = icedem::analysis::crack_clusters(synthetic_log(), frame());
+  // Load: triangles of 100 N at t = 1 s and 150 N at t = 2 s, 20 ms wide, on zero, sampled at 1 ms.
+  // The cracks that end them begin at 1.000 s and 2.000 s.
+  std::vector<double> t, f;
+  for (int k = 0; k <= 3000; ++k) {
+    const double tk = 0.001 * k;
+    t.push_back(tk);
+    const double a = std::max(0.0, 1 - std::abs(tk - 1.0) / 0.01), b = std::max(0.0, 1 - std::abs(tk - 2.0) / 0.01);
+    f.push_back(100 * a + 150 * b);
+  }
+  const auto events = icedem::analysis::load_events(t, f, cracks, 1.0, 0.02);
+  REQUIRE(events.size() == 2);
+  CHECK(events[0].t_peak == doctest::Approx(1.0));
+  CHECK(events[0].found);
+  CHECK(events[0].breaking_length == doctest::Approx(0.19));
+  CHECK(events[1].peak == doctest::Approx(150.0));
+  CHECK(events[1].breaking_length == doctest::Approx(0.6).epsilon(1e-9));
+  CHECK(events[1].crack == 2);
+}
+
+TEST_CASE("break log: link distance and time must be positive") {
+  auto f = frame();
+  f.link_time = 0;
+  CHECK_THROWS_WITH_AS(icedem::analysis::crack_clusters(synthetic_log(), f), doctest::Contains("link_time"),
+                       std::invalid_argument);
+}
