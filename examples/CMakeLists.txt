@@ -26,6 +26,7 @@ endif()
 # Virtual ice laboratory (issue 3): compression, bending, the size-effect study, calibration.
 icedem_add_example(uniaxial_compression uniaxial_compression/main.cpp)
 icedem_add_example(three_point_bending three_point_bending/main.cpp)
+icedem_add_example(floating_strip floating_strip/main.cpp)
 icedem_add_example(size_effect_study size_effect_study/main.cpp)
 icedem_add_example(ice_calibration ice_calibration/main.cpp)
 if(ICEDEM_HAVE_CUDA)

@@ -115,7 +115,7 @@ TEST_CASE("floating sheet: every packing floats at the draft rho_i h / rho_w on 
     sim.run(static_cast<std::uint64_t>(1.5 / sim.dt()));
     const T k = q / -bottom_above_draft(sim, sh);
     MESSAGE(packing << ": foundation modulus " << k << " N/m^3, rho_w g = " << rho_w * g);
-    CHECK(k == doctest::Approx(rho_w * g).epsilon(1e-4));
+    CHECK(k == doctest::Approx(rho_w * g).epsilon(1e-4).scale(0));
   }
 }
 
@@ -144,7 +144,7 @@ TEST_CASE("floating sheet: heave period 2 pi sqrt((rho_i h + rho_w L_a) / (rho_w
     REQUIRE(crossings == 3);
     const T measured = (last - first) / 2;
     MESSAGE("L_a = " << la << " m: heave period " << measured << " s, closed form " << period << " s");
-    CHECK(measured == doctest::Approx(period).epsilon(1e-4));
+    CHECK(measured == doctest::Approx(period).epsilon(1e-4).scale(0));
   }
 }
 
@@ -167,7 +167,7 @@ TEST_CASE("floating sheet: a floe at rest in a current is dragged by skin fricti
     v /= st.v.size();
     const T expected = u - u / (1 + k * u * sim.time());
     MESSAGE("t = " << sim.time() << " s: drift " << v << " m/s, closed form " << expected << " m/s");
-    CHECK(v == doctest::Approx(expected).epsilon(2e-3));
+    CHECK(v == doctest::Approx(expected).epsilon(2e-3).scale(0));
   }
 }
 
@@ -196,7 +196,7 @@ TEST_CASE("floating sheet: local damping acts on the motion relative to the curr
   for (Index i = 0; i < sim.size(); ++i) shift1 += sim.position(i).x - x0[i].x;
   const T drift = (shift1 - shift0) / sim.size() / (sim.time() - t0);
   MESSAGE("mean drift speed over 1 s of ringing: " << drift << " m/s, current " << u << " m/s");
-  CHECK(drift == doctest::Approx(u).epsilon(2e-3));
+  CHECK(drift == doctest::Approx(u).epsilon(2e-3).scale(0));
 }
 
 TEST_CASE("floating sheet: undamped, the water law of an intact sheet takes no energy from its ringing") {
@@ -216,7 +216,7 @@ TEST_CASE("floating sheet: undamped, the water law of an intact sheet takes no e
   sim.run(static_cast<std::uint64_t>(3 * period / sim.dt()));
   const T e1 = mechanical_energy(sim, sh) - rest;
   MESSAGE("energy above rest after the pulse " << e0 << " J, three heave periods later " << e1 << " J");
-  CHECK(e1 == doctest::Approx(e0).epsilon(0.005));
+  CHECK(e1 == doctest::Approx(e0).epsilon(0.005).scale(0));
 }
 
 TEST_CASE("floating sheet: after an edge pulse its flexural ringing decays at the damping ratio of its bond dashpots") {
@@ -283,7 +283,7 @@ TEST_CASE("floating sheet: after an edge pulse its flexural ringing decays at th
   const T zeta = -(ste / stt) / (2 * omega);  // energy ~ exp(-2 zeta omega t)
   MESSAGE("first flexural mode " << omega / (2 * pi) << " Hz: damping ratio " << zeta << ", Rayleigh beta w / 2 = "
                                  << beta * omega / 2 << " (" << tm.size() << " maxima)");
-  CHECK(zeta == doctest::Approx(beta * omega / 2).epsilon(0.2));
+  CHECK(zeta == doctest::Approx(beta * omega / 2).epsilon(0.2).scale(0));
 }
 
 TEST_CASE("floating sheet: the absorbing band damps at rate (1 - d/w)^2 into the band and not outside it") {
@@ -298,8 +298,8 @@ TEST_CASE("floating sheet: the absorbing band damps at rate (1 - d/w)^2 into the
   CHECK(sp.damping_rate({0, 0, 0}) == 0.0);
   CHECK(sp.damping_rate({-4.9, 0, 0}) == 0.0);           // no band at x_lo
   CHECK(sp.damping_rate({4.0, 0, 0}) == 0.0);            // band's inner edge
-  CHECK(sp.damping_rate({4.5, 0, 0}) == doctest::Approx(2.0));
-  CHECK(sp.damping_rate({5.5, 0, 0}) == doctest::Approx(8.0));  // beyond the rectangle: the full rate
-  CHECK(sp.damping_rate({0, -1.75, 0}) == doctest::Approx(8.0 * 0.75 * 0.75));
-  CHECK(sp.damping_rate({4.5, 1.75, 0}) == doctest::Approx(8.0 * 0.75 * 0.75));  // the deeper band counts
+  CHECK(sp.damping_rate({4.5, 0, 0}) == doctest::Approx(2.0).scale(0));
+  CHECK(sp.damping_rate({5.5, 0, 0}) == doctest::Approx(8.0).scale(0));  // beyond the rectangle: the full rate
+  CHECK(sp.damping_rate({0, -1.75, 0}) == doctest::Approx(8.0 * 0.75 * 0.75).scale(0));
+  CHECK(sp.damping_rate({4.5, 1.75, 0}) == doctest::Approx(8.0 * 0.75 * 0.75).scale(0));  // the deeper band counts
 }

@@ -527,7 +527,7 @@ TEST_CASE("parallel bond: a dashpot damps the pair's axial and twisting vibratio
     const double delta = std::log(peaks[1] / peaks[5]) / 4;
     const double measured = delta / std::sqrt(4 * pi * pi + delta * delta);
     MESSAGE((twist ? "twist" : "axial") << " mode: damping ratio " << measured << " (configured " << zeta << ")");
-    CHECK(measured == doctest::Approx(zeta).epsilon(0.01));
+    CHECK(measured == doctest::Approx(zeta).epsilon(0.01).scale(0));
     // Strength is compared with the elastic load only: the dashpot's force is not in State.
     CHECK(sim.bond_states()[0].mode == BreakMode::intact);
   }

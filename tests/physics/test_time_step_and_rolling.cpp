@@ -163,7 +163,7 @@ TEST_CASE("time step: bond dashpots shorten the critical step to 2 (sqrt(1 + zet
   const auto [below, crit] = growth(0.95);
   MESSAGE("undamped critical step " << 2 / omega << " s, damped " << crit << " s (formula "
                                     << 2 / omega * (std::sqrt(1.25) - 0.5) << " s); max E / E0 at 0.95: " << below);
-  CHECK(crit == doctest::Approx(2 / omega * (std::sqrt(1.25) - 0.5)).epsilon(1e-9));
+  CHECK(crit == doctest::Approx(2 / omega * (std::sqrt(1.25) - 0.5)).epsilon(1e-9).scale(0));
   CHECK(crit < 0.7 * 2 / omega);
   // Damped and stable, the energy only falls (e_max stays the starting value).
   CHECK(below <= 1.0);

@@ -53,23 +53,23 @@ TEST_CASE("break log: tensile breaks linked in the drifting ice form cracks with
   CHECK(a.breaks == 20);
   // Points 0.02 m apart in the world drift 0.0005 m per break: 19 x 0.0205 m in the ice, plus
   // one link distance.
-  CHECK(a.length == doctest::Approx(19 * 0.0205 + 0.05).epsilon(1e-9));
+  CHECK(a.length == doctest::Approx(19 * 0.0205 + 0.05).epsilon(1e-9).scale(0));
   CHECK((a.direction < 1e-9 || a.direction > 180 - 1e-9));
   CHECK(a.distance_min == doctest::Approx(0.0));
-  CHECK(a.distance_median == doctest::Approx(0.19));
+  CHECK(a.distance_median == doctest::Approx(0.19).scale(0));
   CHECK(!a.reaches_boundary);
   CHECK(cracks[1].breaks == 1);  // the same ice, 0.5 s later: another crack
   const auto& b = cracks[2];
   CHECK(b.breaks == 41);
-  CHECK(b.direction == doctest::Approx(90.0).epsilon(1e-6));
+  CHECK(b.direction == doctest::Approx(90.0).epsilon(1e-6).scale(0));
   // Chord of the arc along y, 2 x 0.85 sin 40 deg, plus one link distance.
-  CHECK(b.length == doctest::Approx(2 * 0.85 * std::sin(40 * pi / 180) + 0.05).epsilon(1e-9));
-  CHECK(b.distance_median == doctest::Approx(0.6).epsilon(1e-9));
+  CHECK(b.length == doctest::Approx(2 * 0.85 * std::sin(40 * pi / 180) + 0.05).epsilon(1e-9).scale(0));
+  CHECK(b.distance_median == doctest::Approx(0.6).epsilon(1e-9).scale(0));
   CHECK(!b.reaches_boundary);
   const auto& c = cracks[3];
   CHECK(c.breaks == 15);
   CHECK(c.reaches_boundary);  // its last break lies at y = 0.69 m, within 0.02 m of the side
-  CHECK(c.direction == doctest::Approx(90.0).epsilon(1e-6));
+  CHECK(c.direction == doctest::Approx(90.0).epsilon(1e-6).scale(0));
 }
 
 TEST_CASE("break log: each load event's breaking length is the distance of the crack that ends it") {
@@ -85,11 +85,11 @@ TEST_CASE("break log: each load event's breaking length is the distance of the c
   }
   const auto events = icedem::analysis::load_events(t, f, cracks, 1.0, 0.02);
   REQUIRE(events.size() == 2);
-  CHECK(events[0].t_peak == doctest::Approx(1.0));
+  CHECK(events[0].t_peak == doctest::Approx(1.0).scale(0));
   CHECK(events[0].found);
-  CHECK(events[0].breaking_length == doctest::Approx(0.19));
-  CHECK(events[1].peak == doctest::Approx(150.0));
-  CHECK(events[1].breaking_length == doctest::Approx(0.6).epsilon(1e-9));
+  CHECK(events[0].breaking_length == doctest::Approx(0.19).scale(0));
+  CHECK(events[1].peak == doctest::Approx(150.0).scale(0));
+  CHECK(events[1].breaking_length == doctest::Approx(0.6).epsilon(1e-9).scale(0));
   CHECK(events[1].crack == 2);
 }
 

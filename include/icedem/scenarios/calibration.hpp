@@ -46,6 +46,12 @@ struct Calibration {
     /// codes use), "compression" (platen strain: includes the Hertzian platen contacts, up to
     /// 70 % of the deformation for calibrated ice at D/L = 0.2) or "compression_gauge".
     std::string modulus_from = "bending";
+    /// Which beam stress is sigma_f: "peak" (3 F_max L0 / (2 b h^2)) or "first_crack" (the same at
+    /// the largest force before the first bond break). A floating strip loaded at its end gives
+    /// way near the first-crack stress of beams at h/D = 4 (its broad moment maximum finds the
+    /// weakest section: tests/physics/test_plate.cpp, docs/ice-laboratory.md), so the sheets are
+    /// calibrated on it.
+    std::string strength_from = "peak";
     double side = 0.07, height = 0.175;    ///< compression prism a, H, m
     double width = 0.0375, depth = 0.0375, span = 0.25;  ///< bending beam b, h, L0, m
     PackingParams packing{};
@@ -62,6 +68,8 @@ struct Calibration {
       v("compressive_strength", compressive_strength, "Pa", io::above(0.0), "target sigma_c");
       v("flexural_strength", flexural_strength, "Pa", io::above(0.0), "target sigma_f");
       v("d_over_l", d_over_l, "-", io::above(0.0).upto(0.5), "relative particle size D/L");
+      v("strength_from", strength_from, "", io::one_of({"peak", "first_crack"}),
+        "the beam stress matched to sigma_f: at the peak force or at the first bond break");
       v("modulus_from", modulus_from, "", io::one_of({"compression", "compression_gauge", "bending"}),
         "the E to match: platen strain, gauge strain or beam deflection");
       v("side", side, "m", io::above(0.0), "compression prism side a");
@@ -134,7 +142,7 @@ struct Calibration {
                        : p.modulus_from == "compression_gauge" ? rc.youngs_modulus_gauge
                                                                : rb.youngs_modulus;
     s.compressive_strength = rc.strength;
-    s.flexural_strength = rb.flexural_strength;
+    s.flexural_strength = p.strength_from == "first_crack" ? rb.first_crack_strength : rb.flexural_strength;
     s.run_time = rc.wall_s + rb.wall_s;
     return s;
   }
@@ -204,7 +212,7 @@ struct Calibration {
     std::ofstream cfg(dir / "calibrated.cfg");
     const Step& last = out.steps.back();
     cfg << "# icedem calibration (virtual ice laboratory) at D/L = " << p.d_over_l << ", " << p.packing.packing
-        << " packing, E matched from " << p.modulus_from << "\n"
+        << " packing, E matched from " << p.modulus_from << ", sigma_f from the " << p.strength_from << " stress\n"
         << "# targets: E = " << p.youngs_modulus << " Pa, sigma_c = " << p.compressive_strength
         << " Pa, sigma_f = " << p.flexural_strength << " Pa; achieved: E = " << last.youngs_modulus
         << " Pa, sigma_c = " << last.compressive_strength << " Pa, sigma_f = " << last.flexural_strength << " Pa\n"

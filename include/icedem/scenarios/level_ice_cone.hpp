@@ -53,15 +53,16 @@ struct LevelIceCone {
     /// Random dense packing (isotropic: no lattice rows to cleave along), bonds across gaps up to
     /// 0.7 of the smaller radius; tests/physics/test_isotropic_ice.cpp.
     PackingParams packing = sheet_packing();
-    // Bonds of model ice calibrated in the virtual laboratory for that packing at D/h = 0.267:
+    // Bonds of model ice calibrated in the virtual laboratory for that packing at D/h = 0.267,
+    // sigma_f at the beams' first crack (the strength a floating strip supports: test_plate.cpp):
     //   ice_calibration youngs_modulus=83.3e6 compressive_strength=166.7e3 flexural_strength=50e3 d_over_l=0.26667
-    //     packing.packing=random packing.bond_tolerance=0.7 packing.max_sweeps=200
+    //     strength_from=first_crack packing.packing=random packing.bond_tolerance=0.7 packing.max_sweeps=200
     // (Froude-scaled Bohai ice: E/sigma_f = 1667, sigma_c/sigma_f = 3.33; docs/ice-laboratory.md).
-    double bond_modulus = 160.15e6;   ///< parallel-bond modulus E_b, Pa
+    double bond_modulus = 127.20e6;   ///< parallel-bond modulus E_b, Pa
     double stiffness_ratio = 2.5;     ///< kn / ks
     double radius_multiplier = 1.0;   ///< bond radius / sphere radius
-    double tensile_strength = 54.24e3;  ///< bond tensile strength, Pa
-    double shear_strength = 425.0e3;    ///< bond shear strength, Pa
+    double tensile_strength = 77.51e3;  ///< bond tensile strength, Pa
+    double shear_strength = 163.2e3;    ///< bond shear strength, Pa
     /// Bond dashpots, critical damping ratios of a bonded pair's modes (bonds/parallel_bond.hpp):
     /// ice's internal friction, and the damping of the lattice's own vibrations.
     double damping_normal = 0.0;
@@ -122,8 +123,8 @@ struct LevelIceCone {
     int resume = 0;                   ///< 1 = continue from output_dir/checkpoint.bin
     // design-code inputs: macro properties of the DEM ice (from the virtual laboratory)
     // What the calibration achieved with the bonds above (bending E on the nominal section).
-    double flexural_strength = 50.58e3;  ///< sigma_f for ISO 19906 and Ralston, Pa
-    double youngs_modulus = 85.38e6;     ///< E for the ISO characteristic length, Pa
+    double flexural_strength = 50.08e3;  ///< sigma_f for ISO 19906 and Ralston, Pa
+    double youngs_modulus = 83.29e6;     ///< E for the ISO characteristic length, Pa
     double rubble_height = 0.0;       ///< ISO hr; 0 for a narrow cone that clears its ice, m
 
     /// The sheets' packing: random dense, radii D/2 (1 +- 0.2), bonds across gaps up to 0.7 r,
