@@ -57,6 +57,44 @@ TEST_CASE("cone scenario: bad input is refused with the parameter's name and ran
   CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("neck_diameter"), io::ParameterError);
 }
 
+TEST_CASE("cone scenario: a feed, bands and a sink that cannot work are refused with the parameter and its range") {
+  auto p = small("icedem_cone_bad_feed");
+  p.feed_length = 0.05;  // the ice drifts 0.0625 m by t_end = 0.15 s
+  CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("feed_length"), io::ParameterError);
+  p = small("icedem_cone_bad_feed");
+  p.feed_length = 0.3;
+  p.drive_free_heave = 1;
+  CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("drive_free_heave"), io::ParameterError);
+  p = small("icedem_cone_bad_sponge");
+  p.sponge_width = 0.2;  // both side bands would cover the 0.4 m wide sheet
+  CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("sponge_width"), io::ParameterError);
+  p = small("icedem_cone_bad_sink");
+  p.sink_distance = 0.05;  // inside the cone's waterline radius 0.1 m
+  CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("sink_distance"), io::ParameterError);
+}
+
+TEST_CASE("cone scenario: a fed sheet takes its reservoir's ice into the domain as it drifts") {
+  auto p = small("icedem_cone_fed");
+  p.feed_length = 0.3;
+  p.sink_distance = 0.2;
+  p.sponge_width = 0.05;
+  std::filesystem::remove_all(p.output_dir);
+  auto sim = Cone::build<Config>(p);
+  const Index live0 = sim.live_count();
+  CHECK(live0 < sim.size());  // the reservoir lies behind the feed line, dormant
+  std::ostringstream log;
+  const auto s = Cone::run(sim, p, log);
+  // The ice drifted 0.0625 m: about 0.0625 / 0.3 of the reservoir's elements crossed the feed
+  // line (a few left past the sink).
+  const double reservoir = double(sim.size() - live0);
+  const double fed = double(sim.live_count()) - double(live0);
+  MESSAGE(live0 << " live of " << sim.size() << " at the start; " << fed << " fed in");
+  CHECK(fed > 0.5 * reservoir * 0.0625 / 0.3);
+  CHECK(fed < 1.5 * reservoir * 0.0625 / 0.3);
+  CHECK(s.broken > 0);
+  CHECK(s.fx.mean > 0);
+}
+
 TEST_CASE("cone scenario: a small run breaks bonds, pushes the cone along the drift, and repeats bit for bit") {
   std::string first;
   for (int run = 0; run < 2; ++run) {

@@ -63,12 +63,18 @@ struct LevelIceCone {
     double radius_multiplier = 1.0;   ///< bond radius / sphere radius
     double tensile_strength = 77.51e3;  ///< bond tensile strength, Pa
     double shear_strength = 163.2e3;    ///< bond shear strength, Pa
-    /// Bond dashpots, critical damping ratios of a bonded pair's modes (bonds/parallel_bond.hpp):
-    /// ice's internal friction, and the damping of the lattice's own vibrations.
-    double damping_normal = 0.0;
-    double damping_shear = 0.0;
-    double damping_twist = 0.0;
-    double damping_bending = 0.0;
+    /// Bond dashpots, critical damping ratios of a bonded pair's modes (bonds/parallel_bond.hpp).
+    /// Stiffness-proportional, they damp a mode of frequency w by about zeta w / w_pair: 0.05
+    /// gives the lattice's top mode (6.4 kHz for the default ice) a ratio of 0.36, so vibrations
+    /// at the scale of one sphere, which the sheet's discreteness makes and real ice has not,
+    /// die within a few periods, while flexural waves (near 1 Hz: 1e-5) keep their energy. The
+    /// step shrinks to 0.7 of the undamped one. Main job, one run each: undamped, mean load 0.12
+    /// of ISO 19906 and 65 % of the bonds broken; 0.05, 0.17 and 61 %; 0.1, 0.18 and 59 %
+    /// (docs/cone/README.md).
+    double damping_normal = 0.05;
+    double damping_shear = 0.05;
+    double damping_twist = 0.05;
+    double damping_bending = 0.05;
     double ice_friction = 0.1;        ///< ice-ice, -
     double ice_restitution = 0.3;     ///< -
     double drift_speed = 0.5;         ///< m/s
