@@ -4,6 +4,7 @@
 #include "support/doctest_config.hpp"
 
 #include "icedem/icedem.hpp"
+#include "icedem/scenarios/floating_sheet.hpp"
 
 #include <cstdint>
 #include <cstring>
@@ -69,6 +70,45 @@ Outcome drop_block(int steps) {
   return {sim.state(), sim.breaks_since(0), sim.bond_count(), sim.rebuild_count()};
 }
 
+/// A floating random-packed sheet (0.4 x 0.2 x 0.06 m, 580-odd elements) pushed by a dormant
+/// reservoir at 0.3 m/s in a current into a vertical wall (touching its front at the start): water cells with added mass, skin
+/// friction, form drag on elements whose bonds broke, an absorbing band, bond dashpots, the
+/// reservoir's front released after 400 steps and ice beyond the wall retired after 800.
+template <class Backend>
+Outcome push_floe(int steps) {
+  icedem::scenarios::PackingParams pk;
+  pk.packing = "random";
+  pk.bond_tolerance = 0.7;
+  pk.max_sweeps = 50;
+  const auto sheet = icedem::scenarios::floating_sheet(-0.2, -0.1, 0.4, 0.2, 0.06, 0.01, pk, 910, 1025, 0);
+  icedem::Settings<T> s;
+  s.dt_safety = 0.4;
+  s.water.enabled = true;
+  s.water.current = {0.3, 0, 0};
+  s.water.skin_friction = 0.05;
+  s.water.added_mass_length = 0.2;
+  s.water.sponge = {.width = 0.04, .rate = 30, .x_lo = -1, .x_hi = 1, .y_lo = -0.1, .y_hi = 0.1, .edges = 4u | 8u};
+  icedem::Simulation<Bonded<Backend>> sim(s);
+  auto ice = icedem::contact::sea_ice();
+  ice.density = sheet.element_density;
+  ice.youngs_modulus = 5e7;
+  const unsigned m = sim.add_material(ice);
+  const auto first = icedem::scenarios::add_floating_sheet(sim, sheet, m, {0.3, 0, 0});
+  for (std::size_t k = 0; k < sheet.packing.size(); ++k)
+    if (sheet.packing.x[k].x < -0.1) sim.make_dormant(first + icedem::Index(k));
+  sim.set_bond_params({.modulus = 5e7, .tensile_strength = 2e4, .shear_strength = 6e4, .damping_normal = 0.05,
+                       .damping_shear = 0.05, .damping_twist = 0.05, .damping_bending = 0.05});
+  sim.bond_neighbours(0.7);
+  sim.add_wall({"wall", {{0.196, -1, -1}, {0.196, 1, -1}, {0.196, 1, 1}, {0.196, -1, 1}}, {{0, 1, 2}, {0, 2, 3}}}, m);
+  sim.initialize();
+  sim.run(steps / 3);
+  sim.release({-0.12, -1, -1}, {1, 1, 1});
+  sim.run(steps / 3);
+  sim.retire_outside({-1, -1, -1}, {0.2, 1, 1});
+  sim.run(steps - 2 * (steps / 3));
+  return {sim.state(), sim.breaks_since(0), sim.bond_count(), sim.rebuild_count()};
+}
+
 template <class U>
 bool same_bits(const std::vector<U>& a, const std::vector<U>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(U)) == 0);
@@ -109,7 +149,26 @@ TEST_CASE("a bonded block breaking on a floor in water gives bit-identical resul
   check_identical(a, b);
 }
 
+TEST_CASE("a floating sheet with its water, dashpots and a fed reservoir gives bit-identical results run to run") {
+  const Outcome a = push_floe<ICEDEM_TEST_BACKEND>(1200);
+  const Outcome b = push_floe<ICEDEM_TEST_BACKEND>(1200);
+  MESSAGE(a.breaks.size() << " of " << a.bonds << " bonds broke; " << a.rebuilds << " neighbour rebuilds");
+  CHECK(a.breaks.size() > 0);
+  check_identical(a, b);
+}
+
 #if defined(ICEDEM_HAVE_OMP)
+TEST_CASE("the OpenMP backend equals Serial bit for bit on a fed floating sheet") {
+  const Outcome serial = push_floe<icedem::backends::Serial>(1200);
+  const int before = omp_get_max_threads();
+  for (int threads : {1, 2, 3}) {
+    CAPTURE(threads);
+    omp_set_num_threads(threads);
+    check_identical(serial, push_floe<icedem::backends::Omp>(1200));
+  }
+  omp_set_num_threads(before);
+}
+
 TEST_CASE("the OpenMP backend equals Serial bit for bit at any thread count") {
   const Outcome serial = drop_block<icedem::backends::Serial>(steps);
   const int before = omp_get_max_threads();
