@@ -3,7 +3,7 @@
 # Threads, OpenMP and CUDA. Sets ICEDEM_HAVE_OPENMP / ICEDEM_HAVE_CUDA.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
-# std::thread in host-side set-up (core/stability.hpp); needs -pthread before glibc 2.34.
+# std::thread in host-side set-up (engine/stability.hpp); needs -pthread before glibc 2.34.
 find_package(Threads REQUIRED)
 
 set(ICEDEM_HAVE_CUDA OFF)

@@ -31,7 +31,7 @@ Simulation<Config<B>> make_block(double tensile) {
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 6; ++j)
       for (int i = 0; i < 6; ++i) sim.add_element({2 * r * i, 2 * r * j, 0.011 + 2 * r * k}, r, ice, {0, 0, -2.0});
-  sim.set_bond_params({1e9, 2.5, 1.0, tensile, tensile});
+  sim.set_bond_params({.modulus = 1e9, .stiffness_ratio = 2.5, .radius_multiplier = 1.0, .tensile_strength = tensile, .shear_strength = tensile});
   sim.bond_neighbours(1e-6);
   geometry::TriangleMesh floor{"floor", {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}};
   sim.add_wall(floor, ice);

@@ -17,3 +17,11 @@ add_test(NAME packaging_add_subdirectory
                  --build-options -DICEDEM_CONSUMER_MODE=add_subdirectory -DICEDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                                  -DICEDEM_ENABLE_CUDA=OFF
                  --test-command consumer)
+
+# The house of docs/architecture.md: no header includes across a never; and the check refuses
+# a tree that does (a core header including the engine).
+add_test(NAME packaging_layers
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/include -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+add_test(NAME packaging_layers_refuse_violation
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layer_violation -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(packaging_layers_refuse_violation PROPERTIES WILL_FAIL TRUE)

@@ -80,7 +80,7 @@ Relaxed relax(const Beam& beam, double load, double damping) {
         x0.push_back(beam.position(i, j, k));
         sim.add_element(x0.back(), r, ice);
       }
-  sim.set_bond_params({E_b, ratio, 1.0, 1e15, 1e15});
+  sim.set_bond_params({.modulus = E_b, .stiffness_ratio = ratio, .radius_multiplier = 1.0, .tensile_strength = 1e15, .shear_strength = 1e15});
   const std::size_t bonds = sim.bond_neighbours(1e-3);
   REQUIRE(bonds == std::size_t((beam.nx - 1) * beam.ny * beam.nz + beam.nx * (beam.ny - 1) * beam.nz +
                                beam.nx * beam.ny * (beam.nz - 1)));

@@ -241,7 +241,7 @@ TEST_CASE("Hertz impact of a sphere on a triangulated flat wall: one contact on 
   }
 }
 
-// Regression: WallPass::shadowed (core/kernels.hpp) once let a face contact and the edge
+// Regression: WallPass::shadowed (engine/wall_pass.hpp) once let a face contact and the edge
 // contact of its coplanar neighbour both act within ~14 um of the shared edge on the side of the
 // higher-index triangle (twice the Hertz force).
 TEST_CASE("a sphere just off a shared edge of a flat wall feels one Hertz contact") {
@@ -485,7 +485,7 @@ TEST_CASE_TEMPLATE_APPLY(incline_matrix, std::tuple<icedem::contact::HertzMindli
 // Regression: wall-contact history used to be kept per triangle, so a resting contact on a
 // shared grid line passing to its coplanar neighbour restarted its tangential spring and the
 // sphere crept one deflection further (16 % with the linear law). The history now follows the
-// contact onto the neighbouring triangle (WallPass, core/kernels.hpp).
+// contact onto the neighbouring triangle (WallPass, engine/wall_pass.hpp).
 TEST_CASE_TEMPLATE_DEFINE("incline: a sphere resting on a shared grid line rests at the plane's static deflection",
                           Law, incline_grid_line_matrix) {
   const double mu = 0.3;

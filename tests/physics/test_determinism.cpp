@@ -51,7 +51,7 @@ Outcome drop_block(int steps) {
         const V3 spin{0.0, 0.0, 2.0};
         sim.add_element(p, r, ice, V3{0.3, 0.1, -3.0} + icedem::math::cross(spin, p), spin);
       }
-  sim.set_bond_params({1e9, 2.5, 1.0, 1e6, 1e6});
+  sim.set_bond_params({.modulus = 1e9, .stiffness_ratio = 2.5, .radius_multiplier = 1.0, .tensile_strength = 1e6, .shear_strength = 1e6});
   sim.bond_neighbours(0.01);
   icedem::geometry::TriangleMesh floor{"floor", {}, {}};
   const int n = 12;

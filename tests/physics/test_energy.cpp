@@ -48,7 +48,7 @@ icedem::Simulation<Pe<icedem::contact::HertzMindlin<double>, Backend>> make_clus
         const V3 w{5 * uniform(g), 5 * uniform(g), 5 * uniform(g)};
         sim.add_element({2 * r * i, 2 * r * j, 2 * r * k}, ri, ice, v, w);
       }
-  sim.set_bond_params({1e9, 2.5, 0.8, 1e15, 1e15});
+  sim.set_bond_params({.modulus = 1e9, .stiffness_ratio = 2.5, .radius_multiplier = 0.8, .tensile_strength = 1e15, .shear_strength = 1e15});
   REQUIRE(sim.bond_neighbours(0.25) == 54);
   sim.initialize();
   return sim;

@@ -28,7 +28,7 @@ Simulation<Bonded> bonded_pair(const Settings<T>& s, double r) {
   const unsigned ice = sim.add_material(contact::sea_ice());
   sim.add_element({0, 0, 0}, r, ice);
   sim.add_element({2 * r, 0, 0}, r, ice);
-  sim.set_bond_params({1e9, 2.5, 1.0, 1e6, 1e6});
+  sim.set_bond_params({.modulus = 1e9, .stiffness_ratio = 2.5, .radius_multiplier = 1.0, .tensile_strength = 1e6, .shear_strength = 1e6});
   sim.add_bond(0, 1);
   return sim;
 }
@@ -79,7 +79,7 @@ TEST_CASE("time step: a bonded HCP sheet is stable just below the critical step 
     };
     for (const auto& q : scenarios::hcp_packing({0.3, 0.3, 0.15, 0.02}))
       sim.add_element({q.x, q.y, q.z}, 0.02, m, {1e-4 * u(), 1e-4 * u(), 1e-4 * u()}, {0.01 * u(), 0.01 * u(), 0.01 * u()});
-    sim.set_bond_params({1.44e8, 2.5, 1.0, 1e15, 1e15});
+    sim.set_bond_params({.modulus = 1.44e8, .stiffness_ratio = 2.5, .radius_multiplier = 1.0, .tensile_strength = 1e15, .shear_strength = 1e15});
     sim.bond_neighbours(1e-6);
     sim.initialize();
     REQUIRE(sim.size() == 216);
@@ -113,7 +113,7 @@ TEST_CASE("time step: bond dashpots shorten the critical step to 2 (sqrt(1 + zet
   // C = beta K, so the top mode has zeta = beta omega_max / 2. The sheet of the test above with
   // beta = 1 / omega_max (zeta = 0.5: the step shrinks to 0.62 of the undamped one) loses
   // energy at 0.95 of the damped critical step. (That the limit itself is sharp for this
-  // scheme was checked by iterating it on one damped oscillator: core/stability.hpp.)
+  // scheme was checked by iterating it on one damped oscillator: engine/stability.hpp.)
   const double r = 0.02, rho = contact::sea_ice().density, eb = 1.44e8;
   const double mass = rho * 4.0 / 3.0 * math::pi<double> * r * r * r, m_red = mass / 2, i_red = 0.4 * mass * r * r / 2;
   const double kn = eb * math::pi<double> * r * r / (2 * r), ks = kn / 2.5;

@@ -180,7 +180,7 @@ TEST_CASE("a sphere held on a flat mesh feels one contact at every edge and vert
         CAPTURE(site.what);
         CAPTURE(s / radius);
         CHECK(std::abs(f.z - fn) <= 1e-9 * fn);
-        // Points closer than 1e-6 r count as one (core/kernels.hpp, shadowed), so the normal may
+        // Points closer than 1e-6 r count as one (engine/wall_pass.hpp, shadowed), so the normal may
         // tilt by up to about 1e-6 r / (r - overlap): a lateral force of 1e-6 Fn at most.
         CHECK(std::abs(f.x) <= 1e-5 * fn);
         CHECK(std::abs(f.y) <= 1e-5 * fn);

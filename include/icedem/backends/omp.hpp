@@ -15,7 +15,7 @@
 namespace icedem::backends {
 
 /// All host cores through OpenMP. Every pass writes each output once from one thread, and
-/// reductions use fixed-size chunks (core/reduce.hpp), so results equal Serial bit for bit.
+/// reductions use fixed-size chunks (engine/reduce.hpp), so results equal Serial bit for bit.
 /// A step has several short parallel regions: on a shared host set OMP_WAIT_POLICY=passive,
 /// since a spinning thread that loses its core stalls every barrier (measured 4-40x slower).
 struct Omp {

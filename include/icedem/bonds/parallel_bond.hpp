@@ -59,7 +59,7 @@ struct ParallelBond {
 
   /// Stiffness-proportional damping of the bond's modes: the largest c / k over the four, s.
   /// A network of such bonds damps its mode of frequency w at about beta w / 2 (Rayleigh
-  /// damping C = beta K), which sets the explicit step's damped limit (core/stability.hpp).
+  /// damping C = beta K), which sets the explicit step's damped limit (engine/stability.hpp).
   ICEDEM_HD static T damping_beta(const Params& p, const State& s, T mi, T mj, T ii, T ij) {
     if (!damped(p)) return T(0);
     const T r2 = s.radius * s.radius, a = math::pi<T> * r2;

@@ -61,6 +61,33 @@ inline double effective_shear_modulus(const Material& a, const Material& b) {
                 2 * (2 - b.poisson_ratio) * (1 + b.poisson_ratio) / b.youngs_modulus);
 }
 
+/// The law constants of every ordered material pair, row a, column b, by the combination rules
+/// above (overrides for friction and restitution in both orders); the law turns restitution
+/// into its damping constant (Law::damping_for_restitution).
+template <class Law, class T>
+std::vector<PairMaterial<T>> pair_table(const std::vector<Material>& materials, const std::vector<PairOverride>& overrides) {
+  const unsigned nm = static_cast<unsigned>(materials.size());
+  std::vector<PairMaterial<T>> table(nm * nm);
+  for (unsigned a = 0; a < nm; ++a)
+    for (unsigned b = 0; b < nm; ++b) {
+      const auto& ma = materials[a];
+      const auto& mb = materials[b];
+      double mu = std::sqrt(ma.friction * mb.friction), e = std::sqrt(ma.restitution * mb.restitution);
+      for (const auto& o : overrides)
+        if ((o.a == int(a) && o.b == int(b)) || (o.a == int(b) && o.b == int(a))) {
+          mu = o.friction;
+          e = o.restitution;
+        }
+      double kn = 0;
+      if (ma.linear_stiffness > 0 && mb.linear_stiffness > 0)
+        kn = ma.linear_stiffness * mb.linear_stiffness / (ma.linear_stiffness + mb.linear_stiffness);
+      table[a * nm + b] = {T(effective_modulus(ma, mb)), T(effective_shear_modulus(ma, mb)), T(mu),
+                           T(0.5 * (ma.rolling_friction + mb.rolling_friction)), T(Law::damping_for_restitution(e)), T(e),
+                           T(kn), T(0.5 * (ma.linear_shear_ratio + mb.linear_shear_ratio))};
+    }
+  return table;
+}
+
 inline void validate(const Material& m) {
   auto need = [&](bool ok, const char* key, const char* range, double v) {
     if (!ok)

@@ -23,7 +23,7 @@ struct BondRows {
 
 namespace detail {
 
-/// Flag bit of an element that has left the domain (core/kernels.hpp, detail::retired): it
+/// Flag bit of an element that has left the domain (engine/flags.hpp, detail::retired): it
 /// sorts after every cell, so no cell range holds it and no pair names it.
 inline constexpr unsigned char retired_flag = 16;
 

@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "icedem/core/types.hpp"
-#include "icedem/core/water.hpp"
+#include "icedem/water/water.hpp"
 #include "icedem/scenarios/specimen.hpp"
 
 namespace icedem::scenarios {
 
 /// A sheet of thickness h over the rectangle [x0, x0 + L] x [y0, y0 + W], built from one of the
 /// laboratory's packings (HCP, jittered HCP, random dense) and made to float as a plate:
-/// - every element gets a water cell (core/water.hpp) with plan area a_k = L W V_k / sum(V) and
+/// - every element gets a water cell (water/water.hpp) with plan area a_k = L W V_k / sum(V) and
 ///   the column [bottom, bottom + h], so buoyancy, skin friction and added mass act per unit
 ///   area of sheet, exactly, whatever the packing;
 /// - the elements' density is rho_i L W h / sum(V): the sheet weighs rho_i h per unit area (a

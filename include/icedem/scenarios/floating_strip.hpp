@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "icedem/core/simulation.hpp"
+#include "icedem/engine/simulation.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/scenarios/floating_sheet.hpp"
 #include "icedem/scenarios/specimen.hpp"

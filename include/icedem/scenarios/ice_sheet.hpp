@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "icedem/core/water.hpp"
+#include "icedem/water/water.hpp"
 #include "icedem/math/vec3.hpp"
 
 namespace icedem::scenarios {

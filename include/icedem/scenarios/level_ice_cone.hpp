@@ -19,7 +19,7 @@
 #include "icedem/analysis/design_codes.hpp"
 #include "icedem/analysis/spectrum.hpp"
 #include "icedem/analysis/statistics.hpp"
-#include "icedem/core/simulation.hpp"
+#include "icedem/engine/simulation.hpp"
 #include "icedem/geometry/generators.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/frames.hpp"
@@ -102,7 +102,7 @@ struct LevelIceCone {
     double neck_diameter = 0.25;      ///< m
     double structure_friction = 0.12; ///< ice-steel, -
     int segments = 48;                ///< facets around the cone
-    // water (core/water.hpp)
+    // water (water/water.hpp)
     double water_density = 1025.0;    ///< kg/m^3
     double drag_coefficient = 0.5;    ///< form drag on exposed edges C_d, - (Lu et al. 2011: 0.5-1)
     double skin_friction = 0.004;     ///< skin friction on the wetted bottom C_w, - (McPhee 1980: 0.003-0.006)

@@ -430,8 +430,11 @@ std::pair<Index, std::size_t> add_specimen(Sim& sim, const Specimen& s, unsigned
                                      {T(v.x), T(v.y), T(v.z)});
     if (k == 0) first = id;
   }
-  sim.set_bond_params({T(ice.bond_modulus), T(ice.stiffness_ratio), T(ice.radius_multiplier), T(ice.tensile_strength),
-                       T(ice.shear_strength)});
+  sim.set_bond_params({.modulus = T(ice.bond_modulus),
+                       .stiffness_ratio = T(ice.stiffness_ratio),
+                       .radius_multiplier = T(ice.radius_multiplier),
+                       .tensile_strength = T(ice.tensile_strength),
+                       .shear_strength = T(ice.shear_strength)});
   const std::size_t bonds = sim.bond_neighbours(bond_tolerance + s.bond_gap);
   return {first, bonds};
 }

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "icedem/core/simulation.hpp"
+#include "icedem/engine/simulation.hpp"
 #include "icedem/geometry/generators.hpp"
 #include "icedem/geometry/mesh_tools.hpp"
 #include "icedem/io/csv.hpp"

@@ -7,7 +7,7 @@
 namespace icedem::shapes {
 
 /// Where on a triangle the closest point lies; edge contacts shared by two triangles and
-/// vertex contacts shared by a fan are reported once (core/walls.hpp).
+/// vertex contacts shared by a fan are reported once (engine/walls.hpp).
 enum class Feature : unsigned char { face = 0, edge = 1, vertex = 2 };
 
 template <class T>

@@ -3,7 +3,6 @@
 #pragma once
 
 #include "icedem/backends/concepts.hpp"
-#include "icedem/backends/serial.hpp"
 #include "icedem/bonds/concepts.hpp"
 #include "icedem/bonds/no_bond.hpp"
 #include "icedem/contact/concepts.hpp"
@@ -12,6 +11,12 @@
 #include "icedem/shapes/concepts.hpp"
 
 namespace icedem {
+
+namespace backends {
+/// The default backend (backends/serial.hpp), declared only: the engine names no backend's
+/// header; a program that takes the default includes it (icedem/icedem.hpp does).
+struct Serial;
+}  // namespace backends
 
 /// Compile-time configuration of a simulation; downstream code takes the bundle.
 template <shapes::Shape ShapeT, contact::ContactModel ContactT, bonds::BondModel BondT = bonds::NoBond<double>,

@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: MIT
+// Checkpoints of a simulation: its state written and read back through io/archive.hpp (the
+// one user of the archive), refused when another model or a damaged file is offered.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "icedem/engine/flags.hpp"
+#include "icedem/engine/state.hpp"
+#include "icedem/io/archive.hpp"
+
+namespace icedem::detail {
+
+/// Save, restore and fingerprint of a Simulation (a friend of it: it reads the state as is).
+struct Checkpoint {
+  /// Writes everything a step reads before it writes it (element state, pair and wall-contact
+  /// lists with their histories and outputs, bond states and break log, clocks, the current),
+  /// so that a simulation built the same way and restored from the file continues bit for bit
+  /// on the backend that wrote it (host and CUDA share the layout: another backend continues
+  /// within its round-off). The file is written beside `path` and renamed over it: a run killed
+  /// while writing keeps its previous checkpoint.
+  template <class Sim>
+  static void save(const Sim& s, const std::filesystem::path& path) {
+    using T = typename Sim::T;
+    s.require_initialized();
+    io::ArchiveWriter a(path);
+    a.value("scalar_bytes", static_cast<std::uint32_t>(sizeof(T)));
+    a.value("fingerprint", fingerprint(s));
+    a.value("step", s.step_);
+    a.value("rebuilds", s.rebuilds_);
+    a.value("time", s.time_);
+    a.value("t_build", s.t_build_);
+    a.value("current", s.settings_.water.current);
+    a.array("x", to_host(s.elements_.x));
+    a.array("v", to_host(s.elements_.v));
+    a.array("w", to_host(s.elements_.w));
+    a.array("f", to_host(s.elements_.f));
+    a.array("t", to_host(s.elements_.t));
+    a.array("f_ext", to_host(s.elements_.f_ext));
+    a.array("x_ref", to_host(s.elements_.x_ref));
+    a.array("moved", to_host(s.moved_));
+    a.array("flags", to_host(s.elements_.flags));
+    a.array("pair_i", to_host(s.contacts_.rows.i));
+    a.array("pair_j", to_host(s.contacts_.rows.j));
+    a.array("pair_offset", to_host(s.contacts_.rows.offset));
+    a.array("pair_by_j", to_host(s.contacts_.rows.by_j));
+    a.array("pair_offset_j", to_host(s.contacts_.rows.offset_j));
+    a.array("pair_history", to_host(s.contacts_.history));
+    a.array("pair_force", to_host(s.contacts_.out.force));
+    a.array("pair_torque_i", to_host(s.contacts_.out.torque_i));
+    a.array("pair_energy", to_host(s.contacts_.out.energy));
+    a.array("bond_state", to_host(s.bonds_.state));
+    a.array("bond_force", to_host(s.bonds_.out.force));
+    a.array("bond_torque_i", to_host(s.bonds_.out.torque_i));
+    a.array("bond_energy", to_host(s.bonds_.out.energy));
+    a.array("bond_history", to_host(s.bonds_.history));
+    a.array("break_step", to_host(s.bonds_.break_step));
+    a.array("break_point", to_host(s.bonds_.break_point));
+    a.array("wall_offset", to_host(s.walls_.offset));
+    a.array("wall_triangle", to_host(s.walls_.triangle));
+    a.array("wall_history", to_host(s.walls_.history));
+    a.array("wall_force", to_host(s.walls_.force));
+    a.array("wall_moment", to_host(s.walls_.moment));
+    a.array("wall_torque", to_host(s.walls_.torque));
+    a.commit();
+  }
+
+  /// Continues from a checkpoint of save(): call after initialize() on a simulation
+  /// built exactly as the one that wrote it (same elements, bonds, walls, materials, settings).
+  /// A checkpoint of another model (its fingerprint: element count, radii, masses, flags,
+  /// material ids and every pair's law constants, bond ends and bond parameters, wall triangles,
+  /// motions and materials, gravity, damping, water and skin, the time step) is refused before
+  /// any state changes, and so is a file whose lists do not fit together.
+  template <class Sim>
+  static void restore(Sim& s, const std::filesystem::path& path) {
+    using T = typename Sim::T;
+    using V3 = typename Sim::V3;
+    using History = typename Sim::History;
+    using BondState = typename Sim::BondState;
+    s.require_initialized();
+    io::ArchiveReader a(path);
+    const auto bytes = a.value<std::uint32_t>("scalar_bytes");
+    if (bytes != sizeof(T))
+      throw std::runtime_error(path.string() + " holds " + std::to_string(bytes * 8) + "-bit scalars, this simulation uses " +
+                               std::to_string(sizeof(T) * 8));
+    const auto fp = a.value<std::uint64_t>("fingerprint");
+    if (fp != fingerprint(s))
+      throw std::runtime_error(path.string() + " was written by another model (its fingerprint of elements, bonds, walls and "
+                               "time step differs): build the simulation with the parameters of the run that wrote it");
+    const std::int64_t n = s.n_, nb = static_cast<std::int64_t>(s.bonds_.i.size());
+    const auto step = a.value<std::uint64_t>("step");
+    const auto rebuilds = a.value<std::uint64_t>("rebuilds");
+    const auto time = a.value<T>("time");
+    const auto t_build = a.value<T>("t_build");
+    const auto current = a.value<V3>("current");
+    // Read everything before touching the state: a bad file leaves the simulation as it was.
+    auto x = a.array<V3>("x", n), v = a.array<V3>("v", n), w = a.array<V3>("w", n), f = a.array<V3>("f", n),
+         t = a.array<V3>("t", n), f_ext = a.array<V3>("f_ext", n), x_ref = a.array<V3>("x_ref", n);
+    auto moved = a.array<unsigned>("moved", 1);
+    auto flags = a.array<unsigned char>("flags", n);
+    auto pi = a.array<Index>("pair_i");
+    const std::int64_t np = static_cast<std::int64_t>(pi.size());
+    auto pj = a.array<Index>("pair_j", np);
+    auto poff = a.array<PairIndex>("pair_offset", n + 1), pbyj = a.array<PairIndex>("pair_by_j", np),
+         poffj = a.array<PairIndex>("pair_offset_j", n + 1);
+    auto phist = a.array<History>("pair_history", np);
+    auto pf = a.array<V3>("pair_force", np), pti = a.array<V3>("pair_torque_i", np);
+    auto pe = a.array<T>("pair_energy", np);
+    auto bstate = a.array<BondState>("bond_state", nb);
+    auto bf = a.array<V3>("bond_force", nb), bti = a.array<V3>("bond_torque_i", nb);
+    auto be = a.array<T>("bond_energy", nb);
+    auto bhist = a.array<History>("bond_history", nb);
+    auto bstep = a.array<std::uint32_t>("break_step", nb);
+    auto bpoint = a.array<V3>("break_point", nb);
+    auto woff = a.array<PairIndex>("wall_offset", n + 1);
+    auto wtri = a.array<unsigned>("wall_triangle");
+    const std::int64_t nq = static_cast<std::int64_t>(wtri.size());
+    auto whist = a.array<History>("wall_history", nq);
+    auto wf = a.array<V3>("wall_force", nq), wm = a.array<V3>("wall_moment", nq), wt = a.array<V3>("wall_torque", nq);
+
+    // Lists that index the device arrays must be consistent before they reach a kernel.
+    auto bad = [&](const std::string& what) { throw std::runtime_error(path.string() + " is damaged: " + what); };
+    if (poff.back() != PairIndex(np) || poffj.back() != PairIndex(np)) bad("pair rows do not end at the pair count");
+    if (woff.back() != PairIndex(nq)) bad("wall-contact rows do not end at their count");
+    for (std::int64_t q = 0; q < np; ++q)
+      if (pi[q] >= Index(n) || pj[q] >= Index(n) || pbyj[q] >= PairIndex(np))
+        bad("pair " + std::to_string(q) + " names an element or pair that does not exist");
+    for (std::int64_t q = 0; q < nq; ++q)
+      if (wtri[q] >= s.h_tri_.size()) bad("wall contact " + std::to_string(q) + " names a triangle that does not exist");
+    for (std::int64_t k = 0; k < n; ++k)
+      if (poff[k] > poff[k + 1] || poffj[k] > poffj[k + 1] || woff[k] > woff[k + 1]) bad("rows out of order at element " + std::to_string(k));
+    // A flag may change only as release and retire change it: a dormant element may be freed,
+    // a free one retired.
+    for (std::int64_t k = 0; k < n; ++k) {
+      const unsigned char built = s.h_flags_[k], now = flags[k];
+      const bool same = now == built, freed = (built & dormant) && now == 0,
+                 gone = !(built & dormant) && now == retired_flags;
+      const bool freed_then_gone = (built & dormant) && now == retired_flags;
+      if (!(same || freed || gone || freed_then_gone)) bad("element " + std::to_string(k) + " has flags no run could give it");
+    }
+
+    s.step_ = step;
+    s.rebuilds_ = rebuilds;
+    s.time_ = time;
+    s.t_build_ = t_build;
+    s.settings_.water.current = current;
+    from_host(s.elements_.x, x); from_host(s.elements_.v, v); from_host(s.elements_.w, w); from_host(s.elements_.f, f); from_host(s.elements_.t, t);
+    from_host(s.elements_.f_ext, f_ext); from_host(s.elements_.x_ref, x_ref); from_host(s.moved_, moved); from_host(s.elements_.flags, flags);
+    from_host(s.contacts_.rows.i, pi); from_host(s.contacts_.rows.j, pj); from_host(s.contacts_.rows.offset, poff); from_host(s.contacts_.rows.by_j, pbyj);
+    from_host(s.contacts_.rows.offset_j, poffj); from_host(s.contacts_.history, phist);
+    from_host(s.contacts_.out.force, pf); from_host(s.contacts_.out.torque_i, pti); from_host(s.contacts_.out.energy, pe);
+    from_host(s.bonds_.state, bstate); from_host(s.bonds_.out.force, bf); from_host(s.bonds_.out.torque_i, bti);
+    from_host(s.bonds_.out.energy, be); from_host(s.bonds_.history, bhist);
+    from_host(s.bonds_.break_step, bstep); from_host(s.bonds_.break_point, bpoint);
+    from_host(s.walls_.offset, woff); from_host(s.walls_.triangle, wtri); from_host(s.walls_.history, whist);
+    from_host(s.walls_.force, wf); from_host(s.walls_.moment, wm); from_host(s.walls_.torque, wt);
+    s.place_walls();
+    Sim::Backend::synchronize();
+  }
+
+  /// FNV-1a over what defines the model; equal for two simulations built the same way.
+  template <class Sim>
+  static std::uint64_t fingerprint(const Sim& s) {
+    using V3 = typename Sim::V3;
+    using BondLaw = typename Sim::BondLaw;
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](const void* p, std::size_t n) {
+      const auto* b = static_cast<const unsigned char*>(p);
+      for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
+    };
+    auto mix_all = [&](const auto& d) {
+      const auto host = to_host(d);
+      const std::uint64_t count = host.size();
+      mix(&count, sizeof count);
+      mix(host.data(), host.size() * sizeof(host[0]));
+    };
+    auto mix_value = [&](const auto& v) { mix(&v, sizeof v); };
+    auto mix_v3 = [&](const V3& v) { mix_value(v.x); mix_value(v.y); mix_value(v.z); };
+    mix(&s.n_, sizeof s.n_);
+    mix(&s.dt_, sizeof s.dt_);
+    // Settings field by field (Water holds a bool: its padding bytes are not data); the current
+    // is state, changed between steps, and saved as such.
+    mix_value(s.settings_.skin);
+    mix_v3(s.settings_.gravity);
+    mix_value(s.settings_.local_damping);
+    mix_value(s.settings_.water.enabled);
+    mix_value(s.settings_.water.level);
+    mix_value(s.settings_.water.density);
+    mix_value(s.settings_.water.drag_coefficient);
+    mix_value(s.settings_.water.moment_coefficient);
+    mix_value(s.settings_.water.skin_friction);
+    mix_value(s.settings_.water.added_mass_length);
+    const auto& sp = s.settings_.water.sponge;  // field by field: the struct has padding
+    mix_value(sp.width);
+    mix_value(sp.rate);
+    mix_value(sp.x_lo);
+    mix_value(sp.x_hi);
+    mix_value(sp.y_lo);
+    mix_value(sp.y_hi);
+    mix_value(sp.edges);
+    mix_all(s.elements_.water_cell);
+    mix_all(s.pair_table_);  // every material pair's law constants (PairMaterial: scalars only)
+    if constexpr (BondLaw::enabled) mix_value(s.bond_params_);  // ParallelBond::Params: scalars only
+    mix_all(s.walls_.motion);
+    mix_all(s.walls_.material);
+    mix_all(s.elements_.radius);
+    mix_all(s.elements_.mass);
+    // The flags as built: release and retire change them during the run (state, checkpointed).
+    {
+      const std::uint64_t count = s.h_flags_.size();
+      mix(&count, sizeof count);
+      mix(s.h_flags_.data(), s.h_flags_.size());
+    }
+    mix_all(s.elements_.material);
+    mix_all(s.bonds_.i);
+    mix_all(s.bonds_.j);
+    mix_all(s.walls_.reference);
+    return h;
+  }
+};
+
+}  // namespace icedem::detail

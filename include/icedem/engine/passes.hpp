@@ -1,0 +1,187 @@
+// SPDX-License-Identifier: MIT
+// The named functors of one step that move elements and evaluate element pairs and bonds;
+// the same source runs on the host backends and on CUDA. Walls: engine/wall_pass.hpp; the
+// gather and the second half-step: engine/element_pass.hpp.
+#pragma once
+
+#include "icedem/bonds/concepts.hpp"
+#include "icedem/contact/concepts.hpp"
+#include "icedem/core/types.hpp"
+#include "icedem/engine/flags.hpp"
+#include "icedem/engine/views.hpp"
+#include "icedem/integrators/concepts.hpp"
+
+// Blocks of 256 threads per multiprocessor that the CUDA backend asks of the heavy passes
+// (backends/cuda.hpp, __launch_bounds__): it caps their registers at 65536 / (256 x blocks).
+// Compiled without a cap (1) BondPass took 106 registers and ElementPass 128, 2 blocks = 25 %
+// occupancy, and both ran far below the card's bandwidth (ncu, H200, bench/RESULTS.md).
+#ifndef ICEDEM_CUDA_PASS_BLOCKS
+#define ICEDEM_CUDA_PASS_BLOCKS 3
+#endif
+
+namespace icedem::detail {
+
+inline constexpr int pass_blocks = ICEDEM_CUDA_PASS_BLOCKS;
+
+/// Integrator first half: kick and drift; elements with prescribed motion keep their velocity.
+/// It also checks the neighbour lists: an element that has moved more than `reach` from its
+/// position at the last rebuild raises `moved` (reach2 < 0: rebuild whatever the motion). This
+/// replaces a separate maximum-displacement reduction per step (measured 0.54 ms of a 0.8 ms
+/// step of the 183,310-sphere cone on an H200: it ran in too few threads).
+template <class Integrator, class T>
+struct DriftPass {
+  ElementView<T> e;
+  T dt;
+  const math::Vec3<T>* x_ref;
+  T reach2;
+  unsigned* moved;
+  ICEDEM_HD void operator()(Index i) const {
+    const unsigned char fl = e.flags[i];
+    if (fl & retired) return;
+    integrators::Motion<T> m{e.x[i], e.v[i], e.w[i]};
+    Integrator::first_half(m, moving_force(fl, e.f[i]),
+                           fl & fixed_rotation ? math::Vec3<T>{} : e.t[i], e.inv_mass[i], e.inv_inertia[i], dt);
+    e.x[i] = m.x;
+    e.v[i] = m.v;
+    e.w[i] = m.w;
+    if (math::norm2(m.x - x_ref[i]) > reach2) raise_flag(moved);
+  }
+};
+
+/// Sets the velocity of the elements with prescribed translation.
+template <class T>
+struct SetPrescribedVelocity {
+  math::Vec3<T>* v;
+  const unsigned char* flags;
+  math::Vec3<T> value;
+  ICEDEM_HD void operator()(Index i) const {
+    const unsigned char fl = flags[i];
+    if (fl & fixed_translation) v[i] = fl & free_heave ? math::Vec3<T>{value.x, value.y, v[i].z} : value;
+  }
+};
+
+/// Contact law of elements i and j, written to slot p of `out` (zero, and history reset, when
+/// they are apart). Shared by ContactPass and by BondPass for the pairs of broken bonds.
+template <class Shape, class Law, class T>
+ICEDEM_HD ICEDEM_INLINE void element_contact(const ElementView<T>& e, Index i, Index j, typename Law::History& history,
+                                             const MaterialTable<T>& materials, const Law& law, T dt,
+                                             const PairOut<T>& out, PairIndex p) {
+  const auto pc = Shape::pair_contact(e.x[i], e.radius[i], e.mass[i], e.x[j], e.radius[j], e.mass[j]);
+  if (pc.geometry.overlap <= T(0)) {
+    history = {};
+    out.force[p] = {};
+    out.torque_i[p] = {};
+    out.energy[p] = T(0);
+    return;
+  }
+  const math::Vec3<T> ai = pc.point - e.x[i], aj = pc.point - e.x[j];
+  const contact::RelativeMotion<T> rel{(e.v[j] + math::cross(e.w[j], aj)) - (e.v[i] + math::cross(e.w[i], ai)),
+                                       e.w[j] - e.w[i]};
+  const auto& pm = materials(e.material[i], e.material[j]);
+  const contact::ContactForce<T> cf = law(pm, pc.geometry, rel, history, dt);
+  out.force[p] = cf.force;
+  out.torque_i[p] = math::cross(ai, cf.force) + cf.moment;
+  out.energy[p] = cf.energy;
+}
+
+/// Element-element contacts of the pairs that hold no bond: one law evaluation per pair (i < j).
+/// The pair list leaves bonded pairs out (neighbor::build_pairs): each is the bond's, through
+/// the bond law while it holds and the contact law once it has broken (BondPass). So level ice,
+/// whose near pairs are nearly all bonded, keeps a short contact list.
+template <class Shape, class Law, class T>
+struct ContactPass {
+  static constexpr int cuda_min_blocks = pass_blocks;
+  ElementView<T> e;
+  PairView<typename Law::History> pairs;
+  MaterialTable<T> materials;
+  PairOut<T> out;
+  T dt;
+  Law law;
+
+  ICEDEM_HD void operator()(PairIndex p) const {
+    element_contact<Shape>(e, pairs.i[p], pairs.j[p], pairs.history[p], materials, law, dt, out, p);
+  }
+};
+
+/// Bonds: one bond-law evaluation per intact bond, the step of failure and its place recorded;
+/// the pair of a broken bond touches through the contact law, its history kept per bond (a
+/// bond never heals, so the pair is the bond's for good). The contact energy slot of a bond is
+/// written only once it has broken (zero before: the bond's elastic energy is BondLaw::energy).
+template <class BondLaw, class Shape, class Law, class T>
+struct BondPass {
+  static constexpr int cuda_min_blocks = pass_blocks;
+  ElementView<T> e;
+  BondView<typename BondLaw::State, typename Law::History, T> bonds;
+  typename BondLaw::Params params;
+  MaterialTable<T> materials;
+  PairOut<T> out;
+  std::uint32_t step;
+  T dt;
+  BondLaw law;
+  Law contact_law;
+
+  ICEDEM_HD void operator()(PairIndex b) const {
+    const Index i = bonds.i[b], j = bonds.j[b];
+    const unsigned char fi = e.flags[i], fj = e.flags[j];
+    if ((fi & fj) & dormant) return;  // at rest in the rigid reservoir: its outputs stay zero
+    if ((fi | fj) & retired) {
+      out.force[b] = {};
+      out.torque_i[b] = {};
+      out.energy[b] = T(0);
+      return;
+    }
+    typename BondLaw::State& state = bonds.state[b];
+    if (state.mode == bonds::BreakMode::intact) {
+      bonds::BondKinematics<T> k{e.x[i], e.x[j], e.v[i], e.v[j], e.w[i], e.w[j], e.radius[i], e.radius[j]};
+      if (BondLaw::damped(params)) {
+        k.mi = e.mass[i];
+        k.mj = e.mass[j];
+        k.ii = T(1) / e.inv_inertia[i];
+        k.ij = T(1) / e.inv_inertia[j];
+      }
+      const bonds::BondLoad<T> load = law.update(params, k, state, dt);
+      if (state.mode == bonds::BreakMode::intact) {
+        out.force[b] = load.force;
+        out.torque_i[b] = math::cross(load.point - k.xi, load.force) + load.moment;
+        return;
+      }
+      bonds.break_step[b] = step;
+      bonds.break_point[b] = load.point;
+    }
+    // Broken, now or before: the contact law acts from the step of the break on (a pair sheared
+    // apart while pressed together feels no gap in its load). One call site, one inlined copy.
+    element_contact<Shape>(e, i, j, bonds.history[b], materials, contact_law, dt, out, b);
+  }
+};
+/// Frees the dormant elements whose centres lie in [lo, hi]: they leave the reservoir at the
+/// velocity it drove them with.
+template <class T>
+struct ReleaseInBox {
+  const math::Vec3<T>* x;
+  unsigned char* flags;
+  math::Vec3<T> lo, hi;
+  ICEDEM_HD void operator()(Index i) const {
+    if (!(flags[i] & dormant)) return;
+    const math::Vec3<T> p = x[i];
+    if (p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x <= hi.x && p.y <= hi.y && p.z <= hi.z) flags[i] = 0;
+  }
+};
+
+/// Retires the live elements whose centres lie outside [lo, hi]: they stop where they are.
+template <class T>
+struct RetireOutside {
+  ElementView<T> e;
+  unsigned char* flags;
+  math::Vec3<T> lo, hi;
+  ICEDEM_HD void operator()(Index i) const {
+    if (flags[i] & (dormant | retired)) return;
+    const math::Vec3<T> p = e.x[i];
+    if (p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x <= hi.x && p.y <= hi.y && p.z <= hi.z) return;
+    flags[i] = retired_flags;
+    e.v[i] = {};
+    e.w[i] = {};
+    e.f[i] = {};
+    e.t[i] = {};
+  }
+};
+}  // namespace icedem::detail

@@ -1,0 +1,584 @@
+// SPDX-License-Identifier: MIT
+// The simulation: building on the host, the state on the backend and the step loop of
+// DESIGN.md sec. 2.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <thrust/copy.h>
+#include <thrust/count.h>
+#include <thrust/fill.h>
+#include <thrust/gather.h>
+#include <thrust/host_vector.h>
+#include <thrust/iterator/counting_iterator.h>
+#include <thrust/scan.h>
+
+#include "icedem/contact/material.hpp"
+#include "icedem/engine/checkpoint.hpp"
+#include "icedem/engine/element_pass.hpp"
+#include "icedem/engine/flags.hpp"
+#include "icedem/engine/model.hpp"
+#include "icedem/engine/passes.hpp"
+#include "icedem/engine/policies.hpp"
+#include "icedem/engine/reduce.hpp"
+#include "icedem/engine/reductions.hpp"
+#include "icedem/engine/results.hpp"
+#include "icedem/engine/settings.hpp"
+#include "icedem/engine/state.hpp"
+#include "icedem/engine/time_step.hpp"
+#include "icedem/engine/wall_pass.hpp"
+#include "icedem/geometry/mesh.hpp"
+#include "icedem/neighbor/history.hpp"
+#include "icedem/neighbor/pair_list.hpp"
+
+namespace icedem {
+
+/// A DEM system of one policy bundle. Build it on the host (materials, elements, bonds,
+/// walls: engine/model.hpp), call initialize(), then step. Everything a step touches lives on
+/// the backend (engine/state.hpp).
+template <class P>
+class Simulation : public Model<typename P::scalar, typename P::bond> {
+  using Base = Model<typename P::scalar, typename P::bond>;
+
+ public:
+  using Shape = typename P::shape;
+  using Law = typename P::contact;
+  using BondLaw = typename P::bond;
+  using Integrator = typename P::integrator;
+  using Backend = typename P::backend;
+  using T = typename P::scalar;
+  using V3 = math::Vec3<T>;
+  using History = typename Law::History;
+  using BondState = typename BondLaw::State;
+  using BondParams = typename BondLaw::Params;
+  template <class U>
+  using vec = typename Backend::template vector<U>;
+
+  explicit Simulation(Settings<T> settings = {}) : settings_(settings) {}
+
+  // ---- building (host) -------------------------------------------------------------------
+
+  /// Frees the dormant elements whose centres lie in the box [lo, hi] (m): they go on at the
+  /// velocity the reservoir drove them with, under their forces from the next step on.
+  void release(const V3& lo, const V3& hi) {
+    require_initialized();
+    launch(n_, detail::ReleaseInBox<T>{.x = detail::raw(elements_.x), .flags = detail::raw(elements_.flags), .lo = lo, .hi = hi});
+    moved_[0] = 1u;  // new lists at the next step: the freed elements get their wall rows
+  }
+  /// Retires the live elements whose centres lie outside the box [lo, hi] (m): they stop, leave
+  /// the neighbour lists, and their bonds act no more (ice that has left the domain).
+  void retire_outside(const V3& lo, const V3& hi) {
+    require_initialized();
+    launch(n_, detail::RetireOutside<T>{.e = elements_.view(), .flags = detail::raw(elements_.flags), .lo = lo, .hi = hi});
+    moved_[0] = 1u;
+  }
+  /// Elements that are neither dormant nor retired.
+  Index live_count() const {
+    return static_cast<Index>(thrust::count_if(Backend::policy(), elements_.flags.begin(), elements_.flags.end(), detail::Live{}));
+  }
+
+  /// Sets the velocity of every element with prescribed translation, m/s: a driven boundary
+  /// that speeds up or stops. Before initialize() it sets their initial velocity.
+  void set_prescribed_velocity(const V3& velocity) {
+    if (!built_) {
+      for (std::size_t k = 0; k < h_v_.size(); ++k)
+        if (h_flags_[k] & detail::fixed_translation)
+          h_v_[k] = h_flags_[k] & detail::free_heave ? V3{velocity.x, velocity.y, h_v_[k].z} : velocity;
+      return;
+    }
+    launch(n_, detail::SetPrescribedVelocity<T>{.v = detail::raw(elements_.v), .flags = detail::raw(elements_.flags),
+                                                .value = velocity});
+  }
+  /// Changes the water current, m/s, from the next step on (a current that builds up).
+  void set_water_current(const V3& current) { settings_.water.current = current; }
+
+  /// Constant external force on an element, N (tip loads, pressure).
+  void set_external_force(Index i, const V3& f) {
+    if (built_) {
+      elements_.f_ext[i] = f;
+      return;
+    }
+    h_fext_.at(i) = f;
+  }
+
+  /// Validates the set-up, uploads it to the backend, chooses or checks the time step and
+  /// builds the first neighbour lists. Throws std::invalid_argument on bad input.
+  void initialize() {
+    require_building("initialize");
+    if (h_x_.empty()) throw std::invalid_argument("no elements were added");
+    validate_settings(settings_);
+    build_pair_table();
+    n_ = static_cast<Index>(h_x_.size());
+    r_max_ = *std::max_element(h_r_.begin(), h_r_.end());
+    if (settings_.skin == T(0)) settings_.skin = T(0.2) * r_max_;
+
+    std::vector<T> mass(n_), inv_mass(n_), inv_inertia(n_);
+    for (Index k = 0; k < n_; ++k) {
+      const T rho = T(materials_[h_mat_[k]].density);
+      mass[k] = Shape::mass(h_r_[k], rho);
+      inv_mass[k] = T(1) / mass[k];
+      inv_inertia[k] = T(1) / Shape::moment_of_inertia(h_r_[k], rho);
+    }
+    choose_time_step(mass, inv_inertia);
+
+    elements_.x = h_x_; elements_.v = h_v_; elements_.w = h_w_;
+    elements_.f.assign(n_, V3{});
+    elements_.t.assign(n_, V3{});
+    elements_.f_ext = h_fext_;
+    elements_.radius = h_r_;
+    elements_.mass = mass;
+    elements_.inv_mass = inv_mass;
+    elements_.inv_inertia = inv_inertia;
+    elements_.material = h_mat_;
+    elements_.flags = h_flags_;
+    if (!h_cell_.empty()) {
+      h_cell_.resize(n_);
+      elements_.water_cell = h_cell_;
+    }
+    elements_.x_ref = elements_.x;
+
+    upload_bonds();
+    upload_walls();
+    built_ = true;
+    rebuild();
+    // Forces at t = 0 for the first half-kick; dt = 0 leaves velocities and histories alone.
+    force_pass(T(0));
+  }
+
+  // ---- stepping ----------------------------------------------------------------------------
+
+  /// Advances one time step.
+  void step() {
+    require_initialized();
+    const T t_new = T(step_ + 1) * dt_;
+    launch(n_, detail::DriftPass<Integrator, T>{.e = elements_.view(), .dt = dt_, .x_ref = detail::raw(elements_.x_ref),
+                                                .reach2 = rebuild_reach2(t_new), .moved = detail::raw(moved_)});
+    time_ = t_new;
+    place_walls();
+    if (needs_rebuild()) rebuild();
+    force_pass(dt_);
+    ++step_;
+    // No wait here: the next step's DriftPass queues behind this force pass, and its rebuild
+    // check is the step's one synchronisation (a wait at the end of each step too left the GPU
+    // idle for a kernel launch twice a step).
+  }
+  void run(std::uint64_t steps) {
+    for (std::uint64_t s = 0; s < steps; ++s) step();
+  }
+
+  // ---- results -----------------------------------------------------------------------------
+
+  T time() const { return time_; }
+  T dt() const { return dt_; }
+  T critical_time_step() const { return dt_critical_; }
+  const std::string& time_step_limit() const { return dt_limit_; }
+  std::uint64_t step_count() const { return step_; }
+  Index size() const { return n_; }
+  std::size_t bond_count() const { return bonds_.i.size(); }
+  std::size_t pair_count() const { return contacts_.rows.size(); }
+  std::uint64_t rebuild_count() const { return rebuilds_; }
+  unsigned wall_count() const { return static_cast<unsigned>(wall_info_.size()); }
+  const Settings<T>& settings() const { return settings_; }
+  const std::vector<contact::Material>& materials() const { return materials_; }
+  const BondParams& bond_params() const { return bond_params_; }
+
+  HostState<T> state() const {
+    HostState<T> s;
+    s.x = detail::to_host(elements_.x);
+    s.v = detail::to_host(elements_.v);
+    s.w = detail::to_host(elements_.w);
+    s.f = detail::to_host(elements_.f);
+    s.t = detail::to_host(elements_.t);
+    s.radius = detail::to_host(elements_.radius);
+    return s;
+  }
+  V3 position(Index i) const { return elements_.x[i]; }
+  V3 velocity(Index i) const { return elements_.v[i]; }
+  V3 spin(Index i) const { return elements_.w[i]; }
+  V3 force(Index i) const { return elements_.f[i]; }
+  V3 torque(Index i) const { return elements_.t[i]; }
+  T mass(Index i) const { return elements_.mass[i]; }
+
+  /// Current contact candidate pairs (i < j, within ri + rj + skin at the last rebuild, no bond
+  /// between them: the pair of a bond, broken or not, is the bond's, see BondPass).
+  std::vector<std::pair<Index, Index>> contact_pairs() const {
+    const auto a = detail::to_host(contacts_.rows.i), b = detail::to_host(contacts_.rows.j);
+    std::vector<std::pair<Index, Index>> out(a.size());
+    for (std::size_t k = 0; k < a.size(); ++k) out[k] = {a[k], b[k]};
+    return out;
+  }
+  /// Contact force on the lower element of each candidate pair, N (zero when apart); the
+  /// contacts of broken bonds' pairs are in bond_forces().
+  std::vector<V3> contact_forces() const { return detail::to_host(contacts_.out.force); }
+  /// Force on the lower element of each bond, N: the bond's while it holds, then the contact
+  /// law's between its two elements (zero when apart).
+  std::vector<V3> bond_forces() const { return detail::to_host(bonds_.out.force); }
+
+  /// Bond ends (host copy).
+  std::vector<std::pair<Index, Index>> bond_ends() const {
+    const auto a = detail::to_host(bonds_.i), b = detail::to_host(bonds_.j);
+    std::vector<std::pair<Index, Index>> out(a.size());
+    for (std::size_t k = 0; k < a.size(); ++k) out[k] = {a[k], b[k]};
+    return out;
+  }
+  /// Bond states (host copy).
+  std::vector<BondState> bond_states() const { return detail::to_host(bonds_.state); }
+  std::size_t broken_bond_count() const {
+    if constexpr (!BondLaw::enabled) return 0;
+    return static_cast<std::size_t>(thrust::count_if(Backend::policy(), bonds_.break_step.begin(), bonds_.break_step.end(),
+                                                     detail::NotIntact{}));
+  }
+  /// Bonds broken at or after step `since`, in bond order. Found and gathered on the backend,
+  /// then copied back in one piece per field (a burst of breaks costs no copy per break).
+  std::vector<BreakEvent<T>> breaks_since(std::uint64_t since) const {
+    std::vector<BreakEvent<T>> out;
+    if constexpr (BondLaw::enabled) {
+      const PairIndex nb = static_cast<PairIndex>(bonds_.i.size());
+      break_ids_.resize(nb);
+      auto end = thrust::copy_if(Backend::policy(), thrust::counting_iterator<PairIndex>(0),
+                                 thrust::counting_iterator<PairIndex>(nb), break_ids_.begin(),
+                                 detail::BrokenSince{detail::raw(bonds_.break_step),
+                                                     static_cast<std::uint32_t>(since)});
+      const auto count = static_cast<std::size_t>(end - break_ids_.begin());
+      if (count == 0) return out;
+      auto gathered = [&](const auto& field) {
+        vec<typename std::decay_t<decltype(field)>::value_type> g(count);
+        thrust::gather(Backend::policy(), break_ids_.begin(), end, field.begin(), g.begin());
+        return detail::to_host(g);
+      };
+      const auto step = gathered(bonds_.break_step);
+      const auto state = gathered(bonds_.state);
+      const auto point = gathered(bonds_.break_point);
+      const auto i = gathered(bonds_.i), j = gathered(bonds_.j);
+      out.reserve(count);
+      for (std::size_t k = 0; k < count; ++k) out.push_back({step[k], T(step[k]) * dt_, point[k], state[k].mode, i[k], j[k]});
+    }
+    return out;
+  }
+
+  /// Load on wall `wall` at the current step: the sum over its contacts in row order.
+  WallLoad<T> wall_load(unsigned wall) const {
+    const PairIndex nq = static_cast<PairIndex>(walls_.triangle.size());
+    detail::WallLoadOf<T> src{detail::raw(walls_.force), detail::raw(walls_.moment),
+                              detail::raw(walls_.triangle), detail::raw(walls_.wall_of),
+                              wall};
+    return detail::deterministic_reduce<Backend>(src, nq, WallLoad<T>{}, detail::AddWallLoads<T>{}, wall_scratch_);
+  }
+  const std::string& wall_name(unsigned wall) const { return wall_info_.at(wall).name; }
+  /// Current placement of a wall's triangles (output).
+  std::vector<Triangle<T>> wall_triangles(unsigned wall) const {
+    const auto all = detail::to_host(walls_.current);
+    const auto& w = wall_info_.at(wall);
+    const unsigned last = wall + 1 < wall_info_.size() ? wall_info_[wall + 1].first : static_cast<unsigned>(all.size());
+    return std::vector<Triangle<T>>(all.begin() + w.first, all.begin() + last);
+  }
+
+  Energies<T> energies() const {
+    detail::KineticEnergy<T> ke{detail::raw(elements_.v),           detail::raw(elements_.w),
+                                detail::raw(elements_.x),           detail::raw(elements_.mass),
+                                detail::raw(elements_.inv_inertia), detail::raw(elements_.flags),
+                                settings_.gravity};
+    Energies<T> e = detail::deterministic_reduce<Backend>(ke, n_, Energies<T>{}, detail::AddEnergies<T>{}, energy_scratch_);
+    e.contact = detail::deterministic_reduce<Backend>(detail::ReadScalar<T>{detail::raw(contacts_.out.energy)},
+                                                      contacts_.rows.size(), T(0), detail::Plus{}, scalar_scratch_);
+    if constexpr (BondLaw::enabled) {
+      // The pairs of broken bonds touch through the contact law too (BondPass).
+      e.contact += detail::deterministic_reduce<Backend>(detail::ReadScalar<T>{detail::raw(bonds_.out.energy)},
+                                                         static_cast<PairIndex>(bonds_.i.size()), T(0), detail::Plus{},
+                                                         scalar_scratch_);
+      detail::BondEnergy<BondLaw, T> be{detail::raw(elements_.x), detail::raw(bonds_.i),
+                                        detail::raw(bonds_.j), detail::raw(bonds_.state),
+                                        bond_params_};
+      e.bond = detail::deterministic_reduce<Backend>(be, static_cast<Index>(bonds_.i.size()), T(0), detail::Plus{}, scalar_scratch_);
+    }
+    return e;
+  }
+
+  /// Bytes held on the backend by the step's arrays (benchmarks report it per element).
+  std::size_t device_bytes() const {
+    std::size_t b = 0;
+    auto add = [&](const auto& v) { b += v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
+    add(elements_.x); add(elements_.v); add(elements_.w); add(elements_.f); add(elements_.t); add(elements_.f_ext); add(elements_.x_ref); add(elements_.radius); add(elements_.mass);
+    add(elements_.inv_mass); add(elements_.inv_inertia); add(elements_.material); add(elements_.flags);
+    add(contacts_.rows.i); add(contacts_.rows.j); add(contacts_.rows.offset); add(contacts_.rows.by_j); add(contacts_.rows.offset_j);
+    add(contacts_.history); add(contacts_.out.force); add(contacts_.out.torque_i); add(contacts_.out.energy);
+    add(bonds_.i); add(bonds_.j); add(bonds_.offset); add(bonds_.by_j); add(bonds_.offset_j); add(bonds_.state);
+    add(bonds_.out.force); add(bonds_.out.torque_i); add(bonds_.out.energy); add(bonds_.history);
+    add(bonds_.break_step); add(bonds_.break_point);
+    add(cells_.keys); add(cells_.sorted); add(cells_.begin); add(cells_.end);
+    add(walls_.offset); add(walls_.triangle); add(walls_.history); add(walls_.force); add(walls_.moment); add(walls_.torque);
+    return b;
+  }
+
+  // ---- checkpoints (engine/checkpoint.hpp) --------------------------------------------------
+
+  /// Writes everything a step reads before it writes it, so that a simulation built the same
+  /// way and restored from the file continues bit for bit (detail::Checkpoint::save).
+  void save_checkpoint(const std::filesystem::path& path) const { detail::Checkpoint::save(*this, path); }
+  /// Continues from a checkpoint of save_checkpoint(): call after initialize() on a simulation
+  /// built exactly as the one that wrote it; another model's file, or a damaged one, is refused
+  /// before any state changes (detail::Checkpoint::restore).
+  void restore_checkpoint(const std::filesystem::path& path) { detail::Checkpoint::restore(*this, path); }
+
+ private:
+  friend struct detail::Checkpoint;
+  using typename Base::WallHost;
+  using Base::built_, Base::materials_, Base::overrides_, Base::bond_params_, Base::h_x_, Base::h_v_, Base::h_w_,
+      Base::h_fext_, Base::h_r_, Base::h_mat_, Base::h_flags_, Base::h_cell_, Base::h_bonds_, Base::h_tri_,
+      Base::h_tri_wall_, Base::wall_info_, Base::require_building;
+
+  template <class F>
+  static void launch(std::size_t n, const F& f) {
+    Backend::for_each(n, f);
+  }
+
+  void require_initialized() const {
+    if (!built_) throw std::logic_error("call initialize() before stepping");
+  }
+
+  void build_pair_table() {
+    pair_table_ = contact::pair_table<Law, T>(materials_, overrides_);
+    n_materials_ = static_cast<unsigned>(materials_.size());
+  }
+
+  void choose_time_step(const std::vector<T>& mass, const std::vector<T>& inv_inertia) {
+    std::vector<unsigned> wall_materials;
+    for (const auto& w : wall_info_) wall_materials.push_back(w.material);
+    const auto crit = detail::critical_step<Law, BondLaw, BondParams, T>(
+        {.materials = materials_, .pair_table = detail::to_host(pair_table_), .element_material = h_mat_,
+         .wall_material = wall_materials, .x = h_x_, .radius = h_r_, .mass = mass, .inv_inertia = inv_inertia,
+         .flags = h_flags_, .bonds = h_bonds_, .bond_params = bond_params_});
+    dt_critical_ = T(crit.step);
+    dt_limit_ = crit.limit;
+    dt_ = detail::chosen_step(settings_, dt_critical_, dt_limit_);
+  }
+
+  void upload_bonds() {
+    if constexpr (BondLaw::enabled) {
+      std::sort(h_bonds_.begin(), h_bonds_.end());
+      h_bonds_.erase(std::unique(h_bonds_.begin(), h_bonds_.end()), h_bonds_.end());
+      const std::size_t nb = h_bonds_.size();
+      std::vector<Index> a(nb), b(nb);
+      std::vector<BondState> st(nb);
+      std::vector<PairIndex> off(n_ + 1, 0);
+      for (std::size_t k = 0; k < nb; ++k) {
+        a[k] = h_bonds_[k].first;
+        b[k] = h_bonds_[k].second;
+        st[k] = BondLaw::create(bond_params_, h_x_[a[k]], h_x_[b[k]], h_r_[a[k]], h_r_[b[k]]);
+        ++off[a[k] + 1];
+      }
+      for (Index k = 0; k < n_; ++k) off[k + 1] += off[k];
+      bonds_.i = a;
+      bonds_.j = b;
+      bonds_.state = st;
+      bonds_.offset = off;
+      neighbor::PairRows<Backend> rows;
+      rows.i = bonds_.i;
+      rows.j = bonds_.j;
+      rows.index_by_j(n_);
+      bonds_.by_j = rows.by_j;
+      bonds_.offset_j = rows.offset_j;
+      bonds_.out.assign(nb);
+      bonds_.history.assign(nb, History{});
+      bonds_.break_step.assign(nb, 0xffffffffu);
+      bonds_.break_point.assign(nb, V3{});
+    } else {
+      bonds_.offset.assign(n_ + 1, 0);
+      bonds_.offset_j.assign(n_ + 1, 0);
+    }
+  }
+
+  void upload_walls() {
+    walls_.reference = h_tri_;
+    walls_.current = h_tri_;
+    walls_.wall_of = h_tri_wall_;
+    std::vector<WallMotion<T>> motion;
+    std::vector<unsigned> wmat, begin;
+    for (const auto& w : wall_info_) {
+      motion.push_back(w.motion);
+      wmat.push_back(w.material);
+      begin.push_back(w.first);
+    }
+    begin.push_back(static_cast<unsigned>(h_tri_.size()));
+    walls_.motion = motion;
+    walls_.material = wmat;
+    walls_.begin = begin;
+    walls_.offset.assign(n_ + 1, 0);
+    place_walls();
+  }
+
+  void place_walls() {
+    if (h_tri_.empty()) return;
+    launch(h_tri_.size(), detail::PlaceTriangles<T>{.reference = detail::raw(walls_.reference),
+                                                    .wall_of = detail::raw(walls_.wall_of),
+                                                    .motion = detail::raw(walls_.motion),
+                                                    .current = detail::raw(walls_.current), .t = time_});
+  }
+
+  /// Squared displacement from the last rebuild above which an element needs new lists: half
+  /// the skin for element pairs and, as walls travel too, the skin less the walls' travel for
+  /// element-wall candidates; negative (always) once the walls alone used the skin up.
+  T rebuild_reach2(T t) const {
+    T wall_travel = 0;
+    const T elapsed = t - t_build_;
+    for (const auto& w : wall_info_)
+      wall_travel = std::max(wall_travel, (math::norm(w.motion.velocity) + math::norm(w.motion.angular_velocity) * w.reach) * elapsed);
+    const T reach = std::min(settings_.skin / T(2), settings_.skin - wall_travel);
+    return reach > T(0) ? reach * reach : T(-1);
+  }
+
+  /// Whether DriftPass found an element beyond its reach: one value read back per step, the
+  /// step's one synchronisation.
+  bool needs_rebuild() { return moved_[0] != 0u; }
+
+  void rebuild() {
+    ++rebuilds_;
+    const T big = std::numeric_limits<T>::max();
+    detail::Box<T> box = detail::deterministic_reduce<Backend>(
+        detail::PointBox<T>{detail::raw(elements_.x), detail::raw(elements_.flags)}, n_,
+        detail::Box<T>{{big, big, big}, {-big, -big, -big}}, detail::MinMax<T>{}, box_scratch_);
+    if (box.lo.x > box.hi.x) box = {elements_.x[0], elements_.x[0]};  // every element retired: any grid will do
+    const auto grid = neighbor::CellGrid<T>::make(box.lo, box.hi, T(2) * r_max_ + settings_.skin,
+                                                  std::max<std::size_t>(4 * std::size_t(n_), 64));
+    cells_.build(elements_.x, grid, detail::raw(elements_.flags));
+
+    // Element pairs, with their history carried over by (i, j).
+    std::swap(contacts_.old_rows, contacts_.rows);
+    contacts_.old_history.swap(contacts_.history);
+    neighbor::BondRows bonded;
+    if constexpr (BondLaw::enabled)
+      bonded = {detail::raw(bonds_.offset), detail::raw(bonds_.j)};
+    neighbor::build_pairs(cells_, elements_.x, elements_.radius, settings_.skin, contacts_.rows, bonded);
+    const PairIndex np = contacts_.rows.size();
+    contacts_.history.resize(np);
+    if (contacts_.old_rows.offset.size() == contacts_.rows.offset.size()) {
+      launch(n_, neighbor::CarryHistory<History>{
+                     .new_offset = detail::raw(contacts_.rows.offset), .new_partner = detail::raw(contacts_.rows.j),
+                     .new_history = detail::raw(contacts_.history), .old_offset = detail::raw(contacts_.old_rows.offset),
+                     .old_partner = detail::raw(contacts_.old_rows.j), .old_history = detail::raw(contacts_.old_history)});
+    } else {
+      thrust::fill(Backend::policy(), contacts_.history.begin(), contacts_.history.end(), History{});
+    }
+    // ContactPass writes every pair's outputs at every step.
+    contacts_.out.resize(np);
+
+    rebuild_walls();
+    thrust::copy(Backend::policy(), elements_.x.begin(), elements_.x.end(), elements_.x_ref.begin());
+    moved_[0] = 0u;
+    t_build_ = time_;
+  }
+
+  void rebuild_walls() {
+    const unsigned nw = static_cast<unsigned>(wall_info_.size());
+    std::vector<V3> lo(nw), hi(nw);
+    for (unsigned k = 0; k < nw; ++k) {
+      const auto& w = wall_info_[k];
+      const unsigned last = h_tri_wall_.size() > 0 ? (k + 1 < nw ? wall_info_[k + 1].first : static_cast<unsigned>(h_tri_.size())) : 0;
+      T big = std::numeric_limits<T>::max();
+      lo[k] = {big, big, big};
+      hi[k] = {-big, -big, -big};
+      for (unsigned t = w.first; t < last; ++t)
+        for (int c = 0; c < 3; ++c) {
+          const V3 p = w.motion.place(c == 0 ? h_tri_[t].a : (c == 1 ? h_tri_[t].b : h_tri_[t].c), time_);
+          lo[k] = detail::MinMax<T>{}({lo[k], lo[k]}, {p, p}).lo;
+          hi[k] = detail::MinMax<T>{}({hi[k], hi[k]}, {p, p}).hi;
+        }
+    }
+    walls_.box_lo = lo;
+    walls_.box_hi = hi;
+    std::swap(walls_.old_offset, walls_.offset);
+    std::swap(walls_.old_triangle, walls_.triangle);
+    walls_.old_history.swap(walls_.history);
+    walls_.offset.resize(n_ + 1);
+    const detail::WallScan<T> scan{.x = detail::raw(elements_.x), .radius = detail::raw(elements_.radius),
+                                   .flags = detail::raw(elements_.flags), .triangles = detail::raw(walls_.current),
+                                   .wall_begin = detail::raw(walls_.begin), .box_lo = detail::raw(walls_.box_lo),
+                                   .box_hi = detail::raw(walls_.box_hi), .n_walls = nw, .skin = settings_.skin};
+    launch(n_, detail::CountWallCandidates<T>{scan, detail::raw(walls_.offset)});
+    walls_.offset[n_] = 0;
+    thrust::exclusive_scan(Backend::policy(), walls_.offset.begin(), walls_.offset.end(), walls_.offset.begin());
+    const PairIndex nq = walls_.offset[n_];
+    walls_.triangle.resize(nq);
+    launch(n_, detail::FillWallCandidates<T>{scan, detail::raw(walls_.offset),
+                                             detail::raw(walls_.triangle)});
+    walls_.history.resize(nq);
+    if (walls_.old_offset.size() == walls_.offset.size()) {
+      launch(n_, neighbor::CarryHistory<History>{
+                     .new_offset = detail::raw(walls_.offset), .new_partner = detail::raw(walls_.triangle),
+                     .new_history = detail::raw(walls_.history), .old_offset = detail::raw(walls_.old_offset),
+                     .old_partner = detail::raw(walls_.old_triangle), .old_history = detail::raw(walls_.old_history)});
+    }
+    walls_.force.resize(nq);
+    walls_.moment.resize(nq);
+    walls_.torque.resize(nq);
+  }
+
+  detail::MaterialTable<T> material_table() { return {.pairs = detail::raw(pair_table_), .n = n_materials_}; }
+
+  /// The force passes of one step: contacts, bonds, walls, then every element gathers its
+  /// forces and finishes the step (engine/passes.hpp, wall_pass.hpp, element_pass.hpp).
+  void force_pass(T dt) {
+    const auto ev = elements_.view();
+    const auto materials = material_table();
+    launch(contacts_.size(), detail::ContactPass<Shape, Law, T>{
+                                 .e = ev, .pairs = contacts_.view(), .materials = materials,
+                                 .out = contacts_.out.view(), .dt = dt, .law = Law{}});
+    if constexpr (BondLaw::enabled) {
+      launch(bonds_.size(), detail::BondPass<BondLaw, Shape, Law, T>{
+                                .e = ev, .bonds = bonds_.view(), .params = bond_params_, .materials = materials,
+                                .out = bonds_.out.view(), .step = static_cast<std::uint32_t>(step_ + 1), .dt = dt,
+                                .law = BondLaw{}, .contact_law = Law{}});
+    }
+    if (!wall_info_.empty()) {
+      launch(n_, detail::WallPass<Shape, Law, T>{.e = ev, .walls = walls_.view(), .materials = materials,
+                                                 .time = time_, .dt = dt, .law = Law{}});
+    }
+    launch(n_, detail::ElementPass<Integrator, T>{.e = ev,
+                                                  .contacts = contacts_.gather(),
+                                                  .bonds = bonds_.gather(),
+                                                  .has_bonds = BondLaw::enabled,
+                                                  .bond_break_step = detail::raw(bonds_.break_step),
+                                                  .walls = walls_.gather(),
+                                                  .water_cell = elements_.cells(),
+                                                  .water = settings_.water,
+                                                  .gravity = settings_.gravity,
+                                                  .local_damping = settings_.local_damping,
+                                                  .dt = dt});
+  }
+
+  Settings<T> settings_;
+  Index n_ = 0;
+  T r_max_ = 0;
+  T dt_ = 0, dt_critical_ = 0;
+  std::string dt_limit_;
+  T time_ = 0, t_build_ = 0;
+  std::uint64_t step_ = 0, rebuilds_ = 0;
+
+  // state on the backend (engine/state.hpp)
+  detail::ElementColumns<Backend, T> elements_;
+  vec<unsigned> moved_ = vec<unsigned>(1, 0u);  // raised by DriftPass: lists need a rebuild
+  vec<contact::PairMaterial<T>> pair_table_;
+  unsigned n_materials_ = 0;
+  neighbor::CellIndex<Backend, T> cells_;
+  detail::ContactColumns<Backend, History, T> contacts_;
+  detail::BondColumns<Backend, BondState, History, T> bonds_;
+  detail::WallColumns<Backend, History, T> walls_;
+
+  // reduction scratch
+  mutable vec<T> scalar_scratch_;
+  mutable vec<PairIndex> break_ids_;  // breaks_since: ids of the bonds found
+  mutable vec<detail::Box<T>> box_scratch_;
+  mutable vec<Energies<T>> energy_scratch_;
+  mutable vec<WallLoad<T>> wall_scratch_;
+};
+
+}  // namespace icedem
