@@ -19,13 +19,16 @@
 #include "icedem/analysis/design_codes.hpp"
 #include "icedem/analysis/spectrum.hpp"
 #include "icedem/analysis/statistics.hpp"
+#include "icedem/engine/run.hpp"
 #include "icedem/engine/simulation.hpp"
 #include "icedem/geometry/generators.hpp"
 #include "icedem/io/csv.hpp"
-#include "icedem/io/frames.hpp"
 #include "icedem/io/params.hpp"
-#include "icedem/io/plot.hpp"
-#include "icedem/io/progress.hpp"
+#include "icedem/probes/basic.hpp"
+#include "icedem/probes/break_log.hpp"
+#include "icedem/probes/checkpoints.hpp"
+#include "icedem/probes/frames.hpp"
+#include "icedem/probes/progress.hpp"
 #include "icedem/scenarios/floating_sheet.hpp"
 #include "icedem/scenarios/ice_sheet.hpp"
 
@@ -438,6 +441,9 @@ struct LevelIceCone {
     /// steady_from when that part is shorter than a quarter of it (spectrum_of_window says which).
     double dominant_frequency = 0;
     bool spectrum_of_window = false;
+    analysis::Psd psd;             ///< that spectrum (empty with fewer than 16 samples)
+    std::size_t psd_segment = 0;   ///< its Welch segment, samples
+    double psd_span_s = 0;         ///< the span of load it was taken over, s
     double breaking_length = 0;    ///< v / f, m
     /// Where the ice fails, from the break log: distances of the tensile bond breaks of the
     /// window from the waterline circle (the cone axis is z through the origin), m. A flexural
@@ -470,17 +476,7 @@ struct LevelIceCone {
   /// params.cfg): the simulation's fingerprint cannot see the ramp, the drift speed or the
   /// sampling, which live in the scenario.
   static void check_resume_params(const Params& p, const std::filesystem::path& cfg) {
-    if (!std::filesystem::exists(cfg))
-      throw io::ParameterError("resume = 1: " + cfg.string() + " is missing (the run that wrote the checkpoint records its parameters there)");
-    Params old{}, now = p;
-    io::parse_args(old, {"--config=" + cfg.string()});
-    const auto a = io::detail::collect(old), b = io::detail::collect(now);
-    std::string diff;
-    for (std::size_t k = 0; k < a.size(); ++k)
-      if (!run_control(a[k].key) && a[k].get() != b[k].get()) diff += " " + a[k].key + " (" + a[k].get() + " -> " + b[k].get() + ")";
-    if (!diff.empty())
-      throw io::ParameterError("resume = 1 with other parameters than the run that wrote the checkpoint:" + diff +
-                               "; only t_end, wall_limit, checkpoint_every, frame_every and output_dir may change");
+    probes::check_resume_params(p, cfg, run_control, "t_end, wall_limit, checkpoint_every, frame_every and output_dir");
   }
 
   /// The frame of the break-log analysis: ice drifting as the drive, the cone, the domain's
@@ -502,7 +498,107 @@ struct LevelIceCone {
   /// v / (K h) with K = 5, the middle of the design range: the time scale of the breaking cycles, s.
   static double nominal_breaking_period(const Params& p) { return 5 * p.thickness / p.drift_speed; }
 
-  /// Runs to t_end writing loads.csv, breaks.csv, VTK frames and plots into output_dir.
+  /// What a run records at each sample: time, ice load in the drift direction, intact length;
+  /// and every bond break.
+  struct Records {
+    std::vector<double> t, fx, intact;  ///< s, N, m
+    std::vector<analysis::BreakRecord> breaks;
+  };
+
+  /// The statistics of a run's records (samples sample_interval s apart): the post-contact and
+  /// window loads, the spectrum, the break distances, cracks and load events, the design codes.
+  static Summary summarise(const Records& r, const Params& p, double sample_interval) {
+    Summary out;
+    const auto frame = break_frame(p);
+    out.lc = characteristic_length(p);
+    const double lc = out.lc;
+    // Window: from first contact (or the end of the ramp, if later) plus a quarter of the rest,
+    // where the intact length is at least 3 Lc.
+    std::size_t first = 0;
+    while (first < r.fx.size() && (r.fx[first] <= 0 || r.t[first] < p.ramp_time)) ++first;
+    const std::size_t start = first + (r.fx.size() - std::min(first, r.fx.size())) / 4;
+    out.steady_from = start < r.t.size() ? r.t[start] : p.t_end;
+    out.intact_min = std::numeric_limits<double>::infinity();
+    for (std::size_t k = first; k < r.intact.size(); ++k) out.intact_min = std::min(out.intact_min, r.intact[k]);
+    if (!(out.intact_min < std::numeric_limits<double>::infinity())) out.intact_min = 0;
+    out.intact_end = r.intact.empty() ? 0.0 : r.intact.back();
+    // The window's samples, and its longest contiguous stretch for the spectrum.
+    std::vector<double> steady, steady_t, run_fx;
+    std::size_t best_begin = 0, best_len = 0, run_begin = 0;
+    bool in_run = false;
+    for (std::size_t k = start; k <= r.fx.size(); ++k) {
+      const bool valid = k < r.fx.size() && r.intact[k] >= 3 * lc;
+      if (valid) {
+        steady.push_back(r.fx[k]);
+        steady_t.push_back(r.t[k]);
+        if (!in_run) run_begin = k;
+        in_run = true;
+      } else if (in_run) {
+        if (k - run_begin > best_len) {
+          best_len = k - run_begin;
+          best_begin = run_begin;
+        }
+        in_run = false;
+      }
+    }
+    if (steady.size() < 16) steady.clear();
+    out.window_s = double(steady.size()) * p.sample_every;
+    const double fs_hz = 1.0 / sample_interval;
+    if (!steady.empty()) out.fx_window = analysis::load_statistics(steady);
+    const std::size_t after = r.fx.size() - std::min(start, r.fx.size());
+    if (after >= 16) out.fx = analysis::load_statistics(std::vector<double>(r.fx.begin() + start, r.fx.end()));
+    out.spectrum_of_window = best_len >= 16 && 4 * best_len >= after;
+    if (!out.spectrum_of_window) {
+      best_begin = start;
+      best_len = after;
+    }
+    if (best_len >= 16) {
+      run_fx.assign(r.fx.begin() + best_begin, r.fx.begin() + best_begin + best_len);
+      std::size_t seg = 8;
+      while (seg * 2 <= run_fx.size() / 2) seg *= 2;
+      out.psd = analysis::welch_psd(run_fx, fs_hz, {seg, 0.5, analysis::Window::hann});
+      out.psd_segment = seg;
+      out.psd_span_s = double(run_fx.size()) * p.sample_every;
+      out.dominant_frequency = analysis::dominant_frequency(out.psd, 1.0 / (double(run_fx.size()) * p.sample_every));
+      out.breaking_length = out.dominant_frequency > 0 ? p.drift_speed / out.dominant_frequency : 0;
+    }
+    std::vector<double> dist;
+    for (const auto& b : r.breaks)
+      if (b.mode == int(bonds::BreakMode::tension) && b.t >= out.steady_from) dist.push_back(std::hypot(b.x, b.y) - p.diameter / 2);
+    out.tensile_breaks = dist.size();
+    if (dist.size() >= 4) {
+      out.break_distance_p25 = analysis::quantile(dist, 0.25);
+      out.break_distance_median = analysis::quantile(dist, 0.5);
+      out.break_distance_p75 = analysis::quantile(dist, 0.75);
+    }
+    const auto cracks = analysis::crack_clusters(r.breaks, frame);
+    out.cracks = cracks.size();
+    for (const auto& c : cracks) {
+      out.cracks_to_boundary += c.reaches_boundary;
+      out.longest_crack = std::max(out.longest_crack, c.length);
+    }
+    {
+      // Load events of the window, or after steady_from when there is none.
+      std::vector<double> et = steady_t, ef = steady;
+      if (ef.empty() && after >= 16) {
+        et.assign(r.t.begin() + start, r.t.end());
+        ef.assign(r.fx.begin() + start, r.fx.end());
+      }
+      std::vector<double> lengths;
+      for (const auto& e : analysis::load_events(et, ef, cracks, 1.0, 0.25 * nominal_breaking_period(p)))
+        if (e.found) lengths.push_back(e.breaking_length);
+      out.events = lengths.size();
+      if (!lengths.empty()) out.event_breaking_length = analysis::quantile(lengths, 0.5);
+    }
+    const DesignLoads codes = design_loads(p);
+    out.iso = codes.iso;
+    out.ralston = codes.ralston;
+
+    return out;
+  }
+
+  /// Runs to t_end writing loads.csv, breaks.csv, psd.csv and VTK frames into output_dir
+  /// (the programs draw them: examples/level_ice_cone).
   template <class Sim>
   static Summary run(Sim& sim, const Params& p, std::ostream& log = std::cout) {
     using T = typename Sim::T;
@@ -510,7 +606,6 @@ struct LevelIceCone {
     const fs::path dir = p.output_dir;
     const fs::path checkpoint = dir / "checkpoint.bin";
     const Layout l = layout(p);
-    const auto frame = break_frame(p);
     const double lc = characteristic_length(p);
     // A resumed run restores the simulation and reads back the records up to the checkpoint
     // before it writes anything: a wrong checkpoint leaves the folder as it was.
@@ -541,13 +636,12 @@ struct LevelIceCone {
     io::CsvWriter loads(dir / "loads.csv",
                         {"t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "broken_bonds", "kinetic_energy", "intact_length"});
     io::CsvWriter breaks(dir / "breaks.csv", {"t", "x", "y", "z", "mode", "i", "j"});
-    std::vector<double> t_series, fx_series, intact_series;
-    std::vector<analysis::BreakRecord> break_log;
+    Records records;
     // The farthest crack in the ice's frame (x - drift), m: the intact sheet ends there.
     double farthest = std::numeric_limits<double>::infinity();
     auto record_break = [&](const std::vector<double>& row) {
       breaks.row(row);
-      break_log.push_back({row[0], row[1], row[2], row[3], int(row[4])});
+      records.breaks.push_back({row[0], row[1], row[2], row[3], int(row[4])});
       farthest = std::min(farthest, row[1] - drift_distance(p, row[0]));
     };
     // Intact length at time t: from the rear boundary to the farthest crack or the ice front.
@@ -559,179 +653,69 @@ struct LevelIceCone {
     };
     auto record_load = [&](const std::vector<double>& row) {
       loads.row(row);
-      t_series.push_back(row[0]);
-      fx_series.push_back(row[1]);  // the ice drifts in +x and pushes the cone in +x
-      intact_series.push_back(row[9]);
+      records.t.push_back(row[0]);
+      records.fx.push_back(row[1]);  // the ice drifts in +x and pushes the cone in +x
+      records.intact.push_back(row[9]);
     };
     for (const auto& row : kept_breaks) record_break(row);
     for (const auto& row : kept_loads) record_load(row);
-    std::unique_ptr<io::FrameWriter> frames;
-    if (p.frame_every > 0) frames = std::make_unique<io::FrameWriter>(dir / "vtk");
-    io::ProgressReporter progress(log, p.t_end);
-    const auto sample_steps = std::max<std::uint64_t>(1, std::llround(p.sample_every / double(sim.dt())));
-    const auto frame_steps = p.frame_every > 0 ? std::max<std::uint64_t>(1, std::llround(p.frame_every / double(sim.dt()))) : 0;
-    const auto checkpoint_steps =
-        p.checkpoint_every > 0 ? std::max<std::uint64_t>(1, std::llround(p.checkpoint_every / double(sim.dt()))) : 0;
-    const auto total = static_cast<std::uint64_t>(std::ceil(p.t_end / double(sim.dt())));
-    const std::uint64_t first_step = sim.step_count();
-    std::uint64_t last_break_scan = sim.step_count();
-    bool stopped = false;
+    const double dt = double(sim.dt());
     const T big = std::numeric_limits<T>::max();
-    const auto t0 = std::chrono::steady_clock::now();
-    if (frame_steps) frames->write(sim);
-    progress.update(double(sim.time()), sim.step_count());
-    for (std::uint64_t k = first_step + 1; k <= total; ++k) {
-      if (p.ramp_time > 0 && double(sim.time()) < p.ramp_time) {
-        // The driven reservoir and the current follow the ramp; the ice between is pushed.
-        const double v = drift_speed_at(p, double(sim.time()) + double(sim.dt()));
-        sim.set_prescribed_velocity({T(v), 0, 0});
-        sim.set_water_current({T(v), 0, 0});
+    // The driven reservoir and the current follow the ramp; the ice between is pushed.
+    probes::BeforeEachStep drive{[&](Sim& s) {
+      if (p.ramp_time > 0 && double(s.time()) < p.ramp_time) {
+        const double v = drift_speed_at(p, double(s.time()) + dt);
+        s.set_prescribed_velocity({T(v), 0, 0});
+        s.set_water_current({T(v), 0, 0});
       }
-      sim.step();
-      if (k % sample_steps == 0) {
-        // The reservoir's ice that has crossed the feed line joins the domain; ice that has
-        // drifted past the sink leaves it.
-        if (p.feed_length > 0) sim.release({T(l.feed), -big, -big}, {big, big, big});
-        if (p.sink_distance > 0) sim.retire_outside({-big, -big, -big}, {T(p.sink_distance), big, big});
-        const auto load = sim.wall_load(0);
-        const auto e = sim.energies();
-        for (const auto& b : sim.breaks_since(last_break_scan + 1))
-          record_break({double(b.time), double(b.point.x), double(b.point.y), double(b.point.z), double(int(b.mode)),
-                        double(b.i), double(b.j)});
-        last_break_scan = sim.step_count();
-        // Ice load on the structure, N and N m about the cone axis at the waterline.
-        const double t = double(sim.time());
-        record_load({t, double(load.force.x), double(load.force.y), double(load.force.z), double(load.moment.x),
-                     double(load.moment.y), double(load.moment.z), double(sim.broken_bond_count()),
-                     double(e.kinetic_translation + e.kinetic_rotation), intact_length(t)});
-        progress.update(t, sim.step_count());
-        // Checkpoints fall on sample steps, so that the records end exactly where they do.
-        const bool out_of_time =
-            p.wall_limit > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= p.wall_limit;
-        const bool due = checkpoint_steps && (k / checkpoint_steps != (k - sample_steps) / checkpoint_steps);
-        if (out_of_time || due || (k + sample_steps > total && (checkpoint_steps || p.wall_limit > 0))) {
-          loads.flush();
-          breaks.flush();
-          sim.save_checkpoint(checkpoint);
-        }
-        if (out_of_time && k < total) {
-          stopped = true;
-          break;
-        }
-      }
-      if (frame_steps && k % frame_steps == 0) frames->write(sim);
-    }
-    progress.finish();
+    }};
+    // The reservoir's ice that has crossed the feed line joins the domain; ice that has drifted
+    // past the sink leaves it.
+    probes::Every feed{p.sample_every, [&](Sim& s, const RunClock&) {
+      if (p.feed_length > 0) s.release({T(l.feed), -big, -big}, {big, big, big});
+      if (p.sink_distance > 0) s.retire_outside({-big, -big, -big}, {T(p.sink_distance), big, big});
+    }};
+    probes::BreakLog break_probe{p.sample_every, [&](const auto& b) {
+      record_break({double(b.time), double(b.point.x), double(b.point.y), double(b.point.z), double(int(b.mode)),
+                    double(b.i), double(b.j)});
+    }};
+    // Ice load on the structure, N and N m about the cone axis at the waterline.
+    probes::Every load_probe{p.sample_every, [&](Sim& s, const RunClock&) {
+      const auto load = s.wall_load(0);
+      const auto e = s.energies();
+      const double t = double(s.time());
+      record_load({t, double(load.force.x), double(load.force.y), double(load.force.z), double(load.moment.x),
+                   double(load.moment.y), double(load.moment.z), double(s.broken_bond_count()),
+                   double(e.kinetic_translation + e.kinetic_rotation), intact_length(t)});
+    }};
+    probes::Progress progress(log, p.t_end, p.sample_every);
+    probes::Checkpoints checkpoints{.path = checkpoint, .seconds = p.sample_every, .checkpoint_every = p.checkpoint_every,
+                                    .wall_limit = p.wall_limit, .flush = [&] {
+                                      loads.flush();
+                                      breaks.flush();
+                                    }};
+    probes::Frames frames(dir / "vtk", p.frame_every);
+    const RunOutcome run = run_until(sim, p.t_end, drive, feed, break_probe, load_probe, progress, checkpoints, frames);
     loads.flush();
     breaks.flush();
+    const auto sample_steps = interval_steps(p.sample_every, dt);
 
-    Summary out;
-    out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    out.simulated_s = double(sim.time()) - double(first_step) * double(sim.dt());
-    out.stopped_at = stopped ? double(sim.time()) : 0.0;
+    Summary out = summarise(records, p, double(sample_steps) * dt);
+    out.wall_s = run.wall_s;
+    out.simulated_s = run.simulated_s;
+    out.stopped_at = run.stopped ? double(sim.time()) : 0.0;
     out.broken = sim.broken_bond_count();
     out.bonds = sim.bond_count();
-    out.lc = lc;
-    // Window: from first contact (or the end of the ramp, if later) plus a quarter of the rest,
-    // where the intact length is at least 3 Lc.
-    std::size_t first = 0;
-    while (first < fx_series.size() && (fx_series[first] <= 0 || t_series[first] < p.ramp_time)) ++first;
-    const std::size_t start = first + (fx_series.size() - std::min(first, fx_series.size())) / 4;
-    out.steady_from = start < t_series.size() ? t_series[start] : p.t_end;
-    out.intact_min = std::numeric_limits<double>::infinity();
-    for (std::size_t k = first; k < intact_series.size(); ++k) out.intact_min = std::min(out.intact_min, intact_series[k]);
-    if (!(out.intact_min < std::numeric_limits<double>::infinity())) out.intact_min = 0;
-    out.intact_end = intact_series.empty() ? 0.0 : intact_series.back();
-    // The window's samples, and its longest contiguous stretch for the spectrum.
-    std::vector<double> steady, steady_t, run_fx;
-    std::size_t best_begin = 0, best_len = 0, run_begin = 0;
-    bool in_run = false;
-    for (std::size_t k = start; k <= fx_series.size(); ++k) {
-      const bool valid = k < fx_series.size() && intact_series[k] >= 3 * lc;
-      if (valid) {
-        steady.push_back(fx_series[k]);
-        steady_t.push_back(t_series[k]);
-        if (!in_run) run_begin = k;
-        in_run = true;
-      } else if (in_run) {
-        if (k - run_begin > best_len) {
-          best_len = k - run_begin;
-          best_begin = run_begin;
-        }
-        in_run = false;
-      }
-    }
-    if (steady.size() < 16) steady.clear();
-    out.window_s = double(steady.size()) * p.sample_every;
-    const double fs_hz = 1.0 / (double(sample_steps) * double(sim.dt()));
-    if (!steady.empty()) out.fx_window = analysis::load_statistics(steady);
-    const std::size_t after = fx_series.size() - std::min(start, fx_series.size());
-    if (after >= 16) out.fx = analysis::load_statistics(std::vector<double>(fx_series.begin() + start, fx_series.end()));
-    out.spectrum_of_window = best_len >= 16 && 4 * best_len >= after;
-    if (!out.spectrum_of_window) {
-      best_begin = start;
-      best_len = after;
-    }
-    if (best_len >= 16) {
-      run_fx.assign(fx_series.begin() + best_begin, fx_series.begin() + best_begin + best_len);
-      std::size_t seg = 8;
-      while (seg * 2 <= run_fx.size() / 2) seg *= 2;
-      const auto psd = analysis::welch_psd(run_fx, fs_hz, {seg, 0.5, analysis::Window::hann});
-      out.dominant_frequency = analysis::dominant_frequency(psd, 1.0 / (double(run_fx.size()) * p.sample_every));
-      out.breaking_length = out.dominant_frequency > 0 ? p.drift_speed / out.dominant_frequency : 0;
+    if (!out.psd.frequency.empty()) {
       io::CsvWriter psd_csv(dir / "psd.csv", {"f", "psd"});
-      for (std::size_t k = 0; k < psd.frequency.size(); ++k) psd_csv.row({psd.frequency[k], psd.psd[k]});
+      for (std::size_t k = 0; k < out.psd.frequency.size(); ++k) psd_csv.row({out.psd.frequency[k], out.psd.psd[k]});
       psd_csv.flush();
-      log << "PSD: Welch, " << psd.window << " window, " << seg << " samples per segment, 50 % overlap, over "
-          << double(run_fx.size()) * p.sample_every << " s "
+      log << "PSD: Welch, " << out.psd.window << " window, " << out.psd_segment << " samples per segment, 50 % overlap, over "
+          << out.psd_span_s << " s "
           << (out.spectrum_of_window ? std::string("of the window") : "after t = " + std::to_string(out.steady_from) + " s")
           << "\n";
     }
-    std::vector<double> dist;
-    for (const auto& b : break_log)
-      if (b.mode == int(bonds::BreakMode::tension) && b.t >= out.steady_from) dist.push_back(std::hypot(b.x, b.y) - p.diameter / 2);
-    out.tensile_breaks = dist.size();
-    if (dist.size() >= 4) {
-      out.break_distance_p25 = analysis::quantile(dist, 0.25);
-      out.break_distance_median = analysis::quantile(dist, 0.5);
-      out.break_distance_p75 = analysis::quantile(dist, 0.75);
-    }
-    const auto cracks = analysis::crack_clusters(break_log, frame);
-    out.cracks = cracks.size();
-    for (const auto& c : cracks) {
-      out.cracks_to_boundary += c.reaches_boundary;
-      out.longest_crack = std::max(out.longest_crack, c.length);
-    }
-    {
-      // Load events of the window, or after steady_from when there is none.
-      std::vector<double> et = steady_t, ef = steady;
-      if (ef.empty() && after >= 16) {
-        et.assign(t_series.begin() + start, t_series.end());
-        ef.assign(fx_series.begin() + start, fx_series.end());
-      }
-      std::vector<double> lengths;
-      for (const auto& e : analysis::load_events(et, ef, cracks, 1.0, 0.25 * nominal_breaking_period(p)))
-        if (e.found) lengths.push_back(e.breaking_length);
-      out.events = lengths.size();
-      if (!lengths.empty()) out.event_breaking_length = analysis::quantile(lengths, 0.5);
-    }
-    const DesignLoads codes = design_loads(p);
-    out.iso = codes.iso;
-    out.ralston = codes.ralston;
 
-    io::plot_png(io::PlotSpec{.csv = dir / "loads.csv", .x = "t", .y = {"Fx", "Fz"},
-                              .titles = {"Fx (drift direction)", "Fz (vertical)"}, .title = "ice load on the cone",
-                              .x_label = "time [s]", .y_label = "ice load on the cone [N]", .png = dir / "loads.png"});
-    if (fs::exists(dir / "psd.csv")) {
-      // Log frequency over the band that matters, about 0.05-50 Hz at full scale: an eighth of
-      // the breaking band's lower end to 80 times its upper end.
-      const double f_lo = analysis::breaking_frequency(p.drift_speed, p.thickness, 7.0),
-                   f_hi = analysis::breaking_frequency(p.drift_speed, p.thickness, 4.0);
-      io::plot_png(io::PlotSpec{.csv = dir / "psd.csv", .x = "f", .y = {"psd"}, .titles = {"Welch PSD of Fx"},
-                                .title = "power spectral density of the horizontal load", .x_label = "frequency [Hz]",
-                                .y_label = "PSD [N^2/Hz]", .png = dir / "psd.png", .log_x = true, .log_y = true,
-                                .bands = {{f_lo, f_hi, "v / (K h), K = 4-7"}}, .x_min = f_lo / 8, .x_max = f_hi * 80});
-    }
     return out;
   }
 

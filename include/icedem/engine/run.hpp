@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+// One run loop for every scenario: the end time and each probe's interval, given in seconds,
+// turned into steps once; then step, and call the probes that are due, in the order given.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
+
+namespace icedem {
+
+/// Where a run stands when a probe is called.
+struct RunClock {
+  std::uint64_t step = 0;        ///< the step just taken (at start: the step count the run starts from)
+  std::uint64_t first_step = 0;  ///< the step count when the run began (> 0 for a resumed run)
+  std::uint64_t last_step = 0;   ///< the step the run ends at: ceil(t_end / dt)
+  std::uint64_t every = 0;       ///< this probe's interval in steps; 0 = never sampled
+  /// No further sample of this probe comes before the end.
+  bool last_sample() const { return every != 0 && step + every > last_step; }
+};
+
+/// What a probe's sample() may return: go on, or stop the run after this step (the probes after
+/// it are not called on this step).
+enum class Verdict { go_on, stop };
+
+/// What a run did.
+struct RunOutcome {
+  std::uint64_t first_step = 0;  ///< step count at the start
+  std::uint64_t last_step = 0;   ///< step count at the end
+  bool stopped = false;          ///< a probe stopped the run before t_end
+  double wall_s = 0;             ///< wall time from the first probe's start to the end, s
+  double simulated_s = 0;        ///< simulated time the steps covered, s
+};
+
+/// Steps in an interval of `seconds` at step dt: the nearest whole number, at least 1; 0 for an
+/// interval of 0 (never).
+inline std::uint64_t interval_steps(double seconds, double dt) {
+  return seconds > 0 ? std::max<std::uint64_t>(1, std::llround(seconds / dt)) : 0;
+}
+
+namespace detail {
+template <class P, class Sim>
+Verdict call_sample(P& probe, Sim& sim, const RunClock& clock) {
+  if constexpr (std::is_same_v<decltype(probe.sample(sim, clock)), Verdict>)
+    return probe.sample(sim, clock);
+  else {
+    probe.sample(sim, clock);
+    return Verdict::go_on;
+  }
+}
+}  // namespace detail
+
+/// Runs sim from its current step to ceil(t_end / dt) steps. A probe has every() (its interval
+/// in simulated seconds; 0 = never sampled) and any of: start(sim, clock) before the first step,
+/// before_step(sim) before every step, sample(sim, clock) after each step that is a multiple of
+/// its interval (returning void or a Verdict), finish(sim, clock) at the end. Probes are called
+/// in the order given, so one that reads what an earlier one changed sees it.
+template <class Sim, class... Probes>
+RunOutcome run_until(Sim& sim, double t_end, Probes&... probes) {
+  const double dt = double(sim.dt());
+  RunOutcome out;
+  out.first_step = sim.step_count();
+  const auto last = static_cast<std::uint64_t>(std::ceil(t_end / dt));
+  const std::uint64_t every[] = {interval_steps(double(probes.every()), dt)..., 0};
+  auto clock_of = [&](std::size_t k, std::uint64_t step) { return RunClock{step, out.first_step, last, every[k]}; };
+  const auto t0 = std::chrono::steady_clock::now();
+  {
+    std::size_t k = 0;
+    (
+        [&](auto& p) {
+          if constexpr (requires { p.start(sim, clock_of(k, out.first_step)); }) p.start(sim, clock_of(k, out.first_step));
+          ++k;
+        }(probes),
+        ...);
+  }
+  for (std::uint64_t s = out.first_step + 1; s <= last && !out.stopped; ++s) {
+    (
+        [&](auto& p) {
+          if constexpr (requires { p.before_step(sim); }) p.before_step(sim);
+        }(probes),
+        ...);
+    sim.step();
+    std::size_t k = 0;
+    (
+        [&](auto& p) {
+          if constexpr (requires { p.sample(sim, clock_of(k, s)); })
+            if (!out.stopped && every[k] && s % every[k] == 0 && detail::call_sample(p, sim, clock_of(k, s)) == Verdict::stop)
+              out.stopped = true;
+          ++k;
+        }(probes),
+        ...);
+  }
+  out.last_step = sim.step_count();
+  {
+    std::size_t k = 0;
+    (
+        [&](auto& p) {
+          if constexpr (requires { p.finish(sim, clock_of(k, out.last_step)); }) p.finish(sim, clock_of(k, out.last_step));
+          ++k;
+        }(probes),
+        ...);
+  }
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.simulated_s = double(sim.time()) - double(out.first_step) * dt;
+  return out;
+}
+
+}  // namespace icedem
