@@ -11,7 +11,9 @@ using Config = examples::BondedIce;
 using Study = scenarios::ConeParameterStudy;
 
 int main(int argc, char** argv) try {
-  const auto params = io::parse<Study::Params>(argc, argv);
+  const auto parsed = io::parse<Study::Params>(argc, argv);
+  if (!parsed) return 0;  // --help was asked for and printed
+  const auto& params = *parsed;
   const auto outcome = Study::run<Config>(params, examples::backend_label());
   std::cout << "outputs in " << params.output_dir
             << ": study.csv, design_curves.csv, loads_vs_thickness.png, loads_vs_speed.png, one folder per run\n";

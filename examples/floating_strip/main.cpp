@@ -11,7 +11,9 @@ using namespace icedem;
 using Strip = scenarios::FloatingStrip;
 
 int main(int argc, char** argv) try {
-  const auto p = io::parse<Strip::Params>(argc, argv);
+  const auto parsed = io::parse<Strip::Params>(argc, argv);
+  if (!parsed) return 0;  // --help was asked for and printed
+  const auto& p = *parsed;
   auto built = Strip::build<examples::BondedIce>(p);
   const auto r = Strip::run(built, p);
   if (p.mode == "static")

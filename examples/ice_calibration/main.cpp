@@ -11,7 +11,9 @@ using Config = examples::BondedIce;
 using Scenario = scenarios::Calibration;
 
 int main(int argc, char** argv) try {
-  const auto params = io::parse<Scenario::Params>(argc, argv);
+  const auto parsed = io::parse<Scenario::Params>(argc, argv);
+  if (!parsed) return 0;  // --help was asked for and printed
+  const auto& params = *parsed;
   const auto result = Scenario::run<Config>(params);
   return Scenario::print_summary(std::cout, result, params);
 } catch (const std::exception& e) {

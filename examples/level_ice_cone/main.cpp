@@ -34,7 +34,9 @@ static void plot(const std::filesystem::path& dir, const Scenario::Params& p) {
 }
 
 int main(int argc, char** argv) try {
-  const auto params = io::parse<Scenario::Params>(argc, argv);
+  const auto parsed = io::parse<Scenario::Params>(argc, argv);
+  if (!parsed) return 0;  // --help was asked for and printed
+  const auto& params = *parsed;
   auto sim = Scenario::build<Config>(params);
   const auto summary = Scenario::run(sim, params);
   plot(params.output_dir, params);

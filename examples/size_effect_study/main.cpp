@@ -11,7 +11,9 @@ using Config = examples::BondedIce;
 using Study = scenarios::SizeEffectStudy;
 
 int main(int argc, char** argv) try {
-  const auto params = io::parse<Study::Params>(argc, argv);
+  const auto parsed = io::parse<Study::Params>(argc, argv);
+  if (!parsed) return 0;  // --help was asked for and printed
+  const auto& params = *parsed;
   const auto outcome = Study::run<Config>(params, examples::backend_label());
   return Study::print_summary(std::cout, outcome, params);
 } catch (const std::exception& e) {

@@ -11,7 +11,9 @@ using Config = examples::BondedIce;
 using Scenario = scenarios::ThreePointBending;
 
 int main(int argc, char** argv) try {
-  const auto params = io::parse<Scenario::Params>(argc, argv);
+  const auto parsed = io::parse<Scenario::Params>(argc, argv);
+  if (!parsed) return 0;  // --help was asked for and printed
+  const auto& params = *parsed;
   auto sim = Scenario::build<Config>(params);
   const auto result = Scenario::run(sim, params);
   const auto check = Scenario::rate_check<Config>(params, result);

@@ -320,12 +320,23 @@ TEST_CASE("parse(argc, argv) returns validated values and throws on bad input") 
   std::string a0 = "prog", a1 = "n_layers=7", a2 = "--ice.thickness=0.75";
   char* argv[] = {a0.data(), a1.data(), a2.data()};
   const auto p = io::parse<ScenarioParams>(3, argv);
-  CHECK(p.n_layers == 7);
-  CHECK(p.ice.thickness == 0.75);
+  REQUIRE(p.has_value());
+  CHECK(p->n_layers == 7);
+  CHECK(p->ice.thickness == 0.75);
 
   std::string bad = "n_layers=1000";
   char* argv_bad[] = {a0.data(), bad.data()};
   CHECK_THROWS_AS(io::parse<ScenarioParams>(2, argv_bad), io::ParameterError);
+}
+
+TEST_CASE("parse(argc, argv) with --help prints the schema and returns no parameters, without ending the process") {
+  std::string a0 = "prog", a1 = "--help";
+  char* argv[] = {a0.data(), a1.data()};
+  std::ostringstream os;
+  const auto p = io::parse<ScenarioParams>(2, argv, os);
+  CHECK_FALSE(p.has_value());
+  CHECK(os.str().rfind("usage: prog [--config=FILE] [key=value ...]\n", 0) == 0);
+  CHECK(contains(os.str(), "n_layers"));
 }
 
 TEST_CASE("config-file errors name the file and line") {

@@ -691,17 +691,18 @@ void write_config(std::ostream& os, const P& params) {
   }
 }
 
-/// Parses argc/argv (see parse_args). On --help prints print_help to stdout and exits with status 0;
-/// on bad input throws ParameterError before the scenario does any work.
+/// Parses argc/argv (see parse_args). On --help prints print_help to `help_out` and returns no
+/// parameters (the program then ends, with status 0: help is not an error); on bad input throws
+/// ParameterError before the scenario does any work. The library never ends the process.
 template <Describable P>
-P parse(int argc, char** argv) {
+std::optional<P> parse(int argc, char** argv, std::ostream& help_out = std::cout) {
   P params{};
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
   if (parse_args(params, args) == ParseOutcome::help) {
-    print_help(std::cout, params, argc > 0 ? argv[0] : "program");
-    std::cout.flush();
-    std::exit(0);
+    print_help(help_out, params, argc > 0 ? argv[0] : "program");
+    help_out.flush();
+    return std::nullopt;
   }
   return params;
 }
