@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: MIT
 // One schema per parameter struct: command line and config-file parsing, range checks, help, config dumps.
+// Over 600 lines because the schema's parts (value conversion per type, ranges, the visitor
+// that collects keys, parsing, help and config dumps) share one private detail namespace; each
+// part alone is short.
 #pragma once
 
 #include <algorithm>
