@@ -62,7 +62,11 @@ SlabResult run_slab(std::size_t n_target, int steps) {
   const double k = 2 * 3.14159265358979 / side;
   for (const auto& p : x)
     sim.add_element({p.x, p.y, p.z + shift}, r, ice, {0, 0, 0.01 * std::sin(k * p.x) * std::cos(k * p.y)});
-  sim.set_bond_params({.modulus = 1e9, .stiffness_ratio = 2.5, .radius_multiplier = 1.0, .tensile_strength = 1e7, .shear_strength = 1e7});
+  sim.set_bond_params({.modulus = 1e9,
+                       .stiffness_ratio = 2.5,
+                       .radius_multiplier = 1.0,
+                       .tensile_strength = 1e7,
+                       .shear_strength = 1e7});
   sim.bond_neighbours(1e-6);
   sim.initialize();
   sim.run(10);  // warm-up: first rebuilds, allocations, kernel loads
@@ -83,8 +87,8 @@ SlabResult run_slab(std::size_t n_target, int steps) {
 }
 
 inline void print_header() {
-  std::printf("%-7s %10s %10s %10s %6s %9s %12s %10s %10s %9s\n", "backend", "elements", "bonds", "pairs", "steps", "wall_s",
-              "p-steps/s", "dev_B/el", "model_B/el", "GB/s");
+  std::printf("%-7s %10s %10s %10s %6s %9s %12s %10s %10s %9s\n", "backend", "elements", "bonds", "pairs", "steps",
+              "wall_s", "p-steps/s", "dev_B/el", "model_B/el", "GB/s");
 }
 inline void print_row(const SlabResult& r) {
   const double gbs = r.modelled_bytes_per_step * r.steps / r.seconds / 1e9;

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   for (std::size_t n = 10000; n <= max_n; n *= 10) {
     const auto r = icedem::bench::run_slab<icedem::backends::Cuda>(n, steps);
     icedem::bench::print_row(r);
-    std::printf("        achieved fraction of copy bandwidth: %.3f\n", r.modelled_bytes_per_step * r.steps / r.seconds / bw);
+    std::printf("        achieved fraction of copy bandwidth: %.3f\n",
+                r.modelled_bytes_per_step * r.steps / r.seconds / bw);
   }
 }

@@ -63,8 +63,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "icedem/icedem.hpp"
 #include "icedem/geometry/generators.hpp"
+#include "icedem/icedem.hpp"
 #if defined(ICEDEM_HAVE_OMP)
 #include <omp.h>
 
@@ -76,12 +76,12 @@ namespace icedem::bench {
 /// gen.py constants of problem B.
 struct PeerB {
   static constexpr double d = 0.01, r = d / 2, density = 2500.0, dt = 1e-5;
-  static constexpr double kn = 5e5;               // bond and contact normal spring, N/m
-  static constexpr double ks_kn = 0.3;            // shear / normal
-  static constexpr double break_force = 7.5;      // 3e5 Pa x r^2, N
+  static constexpr double kn = 5e5;           // bond and contact normal spring, N/m
+  static constexpr double ks_kn = 0.3;        // shear / normal
+  static constexpr double break_force = 7.5;  // 3e5 Pa x r^2, N
   static constexpr double friction = 0.5;
-  static constexpr double strain_rate = 2.0;      // V = strain_rate H / 2 per platen
-  static constexpr double gap = 5e-4;             // m
+  static constexpr double strain_rate = 2.0;  // V = strain_rate H / 2 per platen
+  static constexpr double gap = 5e-4;         // m
   static constexpr double local_damping = 0.1;
 };
 
@@ -138,8 +138,8 @@ struct BlockResult {
 
 template <class Backend>
 BlockResult run_block(std::size_t n_target, int steps) {
-  using Config = Policies<shapes::BondedSphere<double>, contact::LinearSpringDashpot<double>, bonds::ParallelBond<double>,
-                          integrators::VelocityVerlet, Backend>;
+  using Config = Policies<shapes::BondedSphere<double>, contact::LinearSpringDashpot<double>,
+                          bonds::ParallelBond<double>, integrators::VelocityVerlet, Backend>;
   const auto t_setup = std::chrono::steady_clock::now();
   const FccBlock blk = fcc_block(n_target);
   const double W = blk.w, H = blk.h, V = PeerB::strain_rate * H / 2, gap = PeerB::gap;
@@ -150,7 +150,8 @@ BlockResult run_block(std::size_t n_target, int steps) {
   s.local_damping = PeerB::local_damping;
   Simulation<Config> sim(s);
   // Linear contacts (broken bonds, platens): series spring of two 1e6 N/m halves = 5e5 N/m.
-  contact::Material grain{"peer_sphere", PeerB::density, 1e8, 0.3, PeerB::friction, 1.0, 0.0, 2 * PeerB::kn, PeerB::ks_kn};
+  contact::Material grain{"peer_sphere", PeerB::density, 1e8,         0.3, PeerB::friction, 1.0,
+                          0.0,           2 * PeerB::kn,  PeerB::ks_kn};
   contact::Material platen = grain;
   platen.name = "peer_platen";
   const unsigned mg = sim.add_material(grain), mp = sim.add_material(platen);

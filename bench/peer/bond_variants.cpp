@@ -19,8 +19,8 @@ namespace icedem::bench {
 struct PeerBond : bonds::ParallelBond<double> {
   using Base = bonds::ParallelBond<double>;
   struct Params : Base::Params {
-    int moments_break = 1;  // moments enter sigma and tau
-    double tan_phi = 0;     // shear limit grows by tan_phi x compressive force
+    int moments_break = 1;             // moments enter sigma and tau
+    double tan_phi = 0;                // shear limit grows by tan_phi x compressive force
     double kr_bend = 0, kr_twist = 0;  // N m/rad; 0 = from the cylinder (kn I, ks J)
   };
   ICEDEM_HD bonds::BondLoad<double> update(const Params& p, const bonds::BondKinematics<double>& k, State& s,
@@ -53,8 +53,9 @@ struct PeerBond : bonds::ParallelBond<double> {
     const double tau_max = std::max(0.0, p.shear_strength - p.tan_phi * fn / a);
     const bool tension = sigma >= p.tensile_strength, shear = tau >= tau_max;
     if (tension || shear) {
-      s.mode = (tension && (!shear || sigma / p.tensile_strength >= tau / std::max(tau_max, 1e-300))) ? bonds::BreakMode::tension
-                                                                                                   : bonds::BreakMode::shear;
+      s.mode = (tension && (!shear || sigma / p.tensile_strength >= tau / std::max(tau_max, 1e-300)))
+                   ? bonds::BreakMode::tension
+                   : bonds::BreakMode::shear;
       s.shear_force = {};
       s.moment = {};
       return {{}, {}, c};
@@ -81,7 +82,8 @@ int main(int argc, char** argv) {
   s.gravity = {0, 0, 0};
   s.local_damping = PeerB::local_damping;
   Simulation<Config> sim(s);
-  contact::Material grain{"peer_sphere", PeerB::density, 1e8, 0.3, PeerB::friction, 1.0, 0.0, 2 * PeerB::kn, PeerB::ks_kn};
+  contact::Material grain{"peer_sphere", PeerB::density, 1e8,         0.3, PeerB::friction, 1.0,
+                          0.0,           2 * PeerB::kn,  PeerB::ks_kn};
   const unsigned mg = sim.add_material(grain);
   for (const auto& p : blk.x) sim.add_element(p, PeerB::r, mg);
   const double area = PeerBond::area(PeerB::r);
@@ -116,6 +118,8 @@ int main(int argc, char** argv) {
     nt += st.mode == bonds::BreakMode::tension;
     ns += st.mode == bonds::BreakMode::shear;
   }
-  std::printf("VARIANT %s N=%u peak_stress_Pa=%.4g strain_at_peak=%.4g final_stress_Pa=%.4g bonds_end=%zu tension=%zu shear=%zu\n",
-              variant.c_str(), sim.size(), peak, peak_strain, last, sim.bond_count() - sim.broken_bond_count(), nt, ns);
+  std::printf(
+      "VARIANT %s N=%u peak_stress_Pa=%.4g strain_at_peak=%.4g final_stress_Pa=%.4g bonds_end=%zu tension=%zu "
+      "shear=%zu\n",
+      variant.c_str(), sim.size(), peak, peak_strain, last, sim.bond_count() - sim.broken_bond_count(), nt, ns);
 }

@@ -18,12 +18,13 @@ int main(int argc, char** argv) try {
   const auto r = Strip::run(built, p);
   if (p.mode == "static")
     std::cout << "deflection under the load " << r.w_load << " m (Hetenyi " << r.w_load_reference << " m, "
-              << 100 * (r.w_load / r.w_load_reference - 1) << " %); first zero " << r.zero_crossing << " m from the load ("
-              << r.zero_crossing_reference << " m)\n";
+              << 100 * (r.w_load / r.w_load_reference - 1) << " %); first zero " << r.zero_crossing
+              << " m from the load (" << r.zero_crossing_reference << " m)\n";
   else if (p.mode == "failure")
-    std::cout << "first tensile break at P = " << r.failure_load << " N (sigma_f b h^2 lambda / (6 x 0.3224) = "
-              << r.failure_load_reference << " N), " << r.failure_distance << " m from the end (pi / (4 lambda) = "
-              << r.failure_distance_reference << " m); capacity " << r.capacity << " N\n";
+    std::cout << "first tensile break at P = " << r.failure_load
+              << " N (sigma_f b h^2 lambda / (6 x 0.3224) = " << r.failure_load_reference << " N), "
+              << r.failure_distance << " m from the end (pi / (4 lambda) = " << r.failure_distance_reference
+              << " m); capacity " << r.capacity << " N\n";
   else
     std::cout << "first mode " << r.frequency << " rad/s (beam on foundation " << r.frequency_reference
               << " rad/s); phase speed " << r.phase_speed << " m/s (deep-water dispersion " << r.phase_speed_squire

@@ -18,18 +18,32 @@ using Scenario = scenarios::LevelIceCone;
 /// spectrum on log axes over the band that matters, the v / (K h) band marked) from the CSVs.
 static void plot(const std::filesystem::path& dir, const Scenario::Params& p) {
   namespace fs = std::filesystem;
-  io::plot_png(io::PlotSpec{.csv = dir / "loads.csv", .x = "t", .y = {"Fx", "Fz"},
-                            .titles = {"Fx (drift direction)", "Fz (vertical)"}, .title = "ice load on the cone",
-                            .x_label = "time [s]", .y_label = "ice load on the cone [N]", .png = dir / "loads.png"});
+  io::plot_png(io::PlotSpec{.csv = dir / "loads.csv",
+                            .x = "t",
+                            .y = {"Fx", "Fz"},
+                            .titles = {"Fx (drift direction)", "Fz (vertical)"},
+                            .title = "ice load on the cone",
+                            .x_label = "time [s]",
+                            .y_label = "ice load on the cone [N]",
+                            .png = dir / "loads.png"});
   if (fs::exists(dir / "psd.csv")) {
     // Log frequency over the band that matters, about 0.05-50 Hz at full scale: an eighth of
     // the breaking band's lower end to 80 times its upper end.
     const double f_lo = analysis::breaking_frequency(p.drift_speed, p.thickness, 7.0),
                  f_hi = analysis::breaking_frequency(p.drift_speed, p.thickness, 4.0);
-    io::plot_png(io::PlotSpec{.csv = dir / "psd.csv", .x = "f", .y = {"psd"}, .titles = {"Welch PSD of Fx"},
-                              .title = "power spectral density of the horizontal load", .x_label = "frequency [Hz]",
-                              .y_label = "PSD [N^2/Hz]", .png = dir / "psd.png", .log_x = true, .log_y = true,
-                              .bands = {{f_lo, f_hi, "v / (K h), K = 4-7"}}, .x_min = f_lo / 8, .x_max = f_hi * 80});
+    io::plot_png(io::PlotSpec{.csv = dir / "psd.csv",
+                              .x = "f",
+                              .y = {"psd"},
+                              .titles = {"Welch PSD of Fx"},
+                              .title = "power spectral density of the horizontal load",
+                              .x_label = "frequency [Hz]",
+                              .y_label = "PSD [N^2/Hz]",
+                              .png = dir / "psd.png",
+                              .log_x = true,
+                              .log_y = true,
+                              .bands = {{f_lo, f_hi, "v / (K h), K = 4-7"}},
+                              .x_min = f_lo / 8,
+                              .x_max = f_hi * 80});
   }
 }
 

@@ -31,7 +31,11 @@ Simulation<Config<B>> make_block(double tensile) {
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 6; ++j)
       for (int i = 0; i < 6; ++i) sim.add_element({2 * r * i, 2 * r * j, 0.011 + 2 * r * k}, r, ice, {0, 0, -2.0});
-  sim.set_bond_params({.modulus = 1e9, .stiffness_ratio = 2.5, .radius_multiplier = 1.0, .tensile_strength = tensile, .shear_strength = tensile});
+  sim.set_bond_params({.modulus = 1e9,
+                       .stiffness_ratio = 2.5,
+                       .radius_multiplier = 1.0,
+                       .tensile_strength = tensile,
+                       .shear_strength = tensile});
   sim.bond_neighbours(1e-6);
   geometry::TriangleMesh floor{"floor", {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}};
   sim.add_wall(floor, ice);
@@ -63,8 +67,13 @@ Simulation<Config<B>> make_sheet() {
   const Index first = scenarios::add_floating_sheet(sim, sheet, sim.add_material(ice), {0.1, 0, 0});
   for (std::size_t k = 0; k < sheet.packing.size(); ++k)
     if (sheet.packing.x[k].x < -0.08) sim.make_dormant(first + Index(k));
-  sim.set_bond_params({.modulus = 1e7, .tensile_strength = 1e9, .shear_strength = 1e9, .damping_normal = 0.1,
-                       .damping_shear = 0.1, .damping_twist = 0.1, .damping_bending = 0.1});
+  sim.set_bond_params({.modulus = 1e7,
+                       .tensile_strength = 1e9,
+                       .shear_strength = 1e9,
+                       .damping_normal = 0.1,
+                       .damping_shear = 0.1,
+                       .damping_twist = 0.1,
+                       .damping_bending = 0.1});
   sim.bond_neighbours(0.7);
   sim.initialize();
   return sim;
@@ -153,7 +162,8 @@ TEST_CASE("cuda: a run continued from its checkpoint is bit-identical; the seria
   CHECK(std::abs(nh - nd) <= 0.05 * nd + 1);
 }
 
-TEST_CASE("cuda: a floating sheet with cells, added mass, bands, dashpots and a fed reservoir equals the serial oracle") {
+TEST_CASE(
+    "cuda: a floating sheet with cells, added mass, bands, dashpots and a fed reservoir equals the serial oracle") {
   auto host = make_sheet<backends::Serial>();
   auto dev = make_sheet<backends::Cuda>();
   CHECK(host.dt() == dev.dt());

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Bonded-sphere cantilevers under a tip load against the discrete and Euler-Bernoulli solutions.
-#include "support/doctest_config.hpp"
 #include "icedem/icedem.hpp"
+#include "support/doctest_config.hpp"
 
 #include <array>
 #include <cmath>
@@ -80,20 +80,26 @@ Relaxed relax(const Beam& beam, double load, double damping) {
         x0.push_back(beam.position(i, j, k));
         sim.add_element(x0.back(), r, ice);
       }
-  sim.set_bond_params({.modulus = E_b, .stiffness_ratio = ratio, .radius_multiplier = 1.0, .tensile_strength = 1e15, .shear_strength = 1e15});
+  sim.set_bond_params({.modulus = E_b,
+                       .stiffness_ratio = ratio,
+                       .radius_multiplier = 1.0,
+                       .tensile_strength = 1e15,
+                       .shear_strength = 1e15});
   const std::size_t bonds = sim.bond_neighbours(1e-3);
   REQUIRE(bonds == std::size_t((beam.nx - 1) * beam.ny * beam.nz + beam.nx * (beam.ny - 1) * beam.nz +
                                beam.nx * beam.ny * (beam.nz - 1)));
   const int layer = beam.ny * beam.nz;
   for (int q = 0; q < layer; ++q) sim.prescribe(icedem::Index(q), true, true);
-  for (int q = 0; q < layer; ++q) sim.set_external_force(icedem::Index(beam.count() - layer + q), {0, 0, -load / layer});
+  for (int q = 0; q < layer; ++q)
+    sim.set_external_force(icedem::Index(beam.count() - layer + q), {0, 0, -load / layer});
   sim.initialize();
 
   // Relax in blocks of 500 steps until the tip moves by less than 1e-7 of its deflection over
   // five blocks in a row (the fundamental period is ~4000 steps for the chain).
   auto tip = [&] {
     double z = 0;
-    for (int q = 0; q < layer; ++q) z += sim.position(icedem::Index(beam.count() - layer + q)).z - x0[beam.count() - layer + q].z;
+    for (int q = 0; q < layer; ++q)
+      z += sim.position(icedem::Index(beam.count() - layer + q)).z - x0[beam.count() - layer + q].z;
     return z / layer;
   };
   const std::uint64_t block = 500, max_steps = 400000;
@@ -127,8 +133,9 @@ Relaxed relax(const Beam& beam, double load, double damping) {
 /// ks A (d - (n.d) n), M_i = ks J (n.dt) n + kn I (dt - (n.dt) n) with dt = t_j - t_i; torques
 /// a_i x F_i + M_i on i and a_j x (-F_i) - M_i on j. Solves K q = f for the free degrees of
 /// freedom (6 per sphere) by Gaussian elimination; returns the translations.
-std::vector<V3> linear_statics(const std::vector<V3>& x, const std::vector<std::pair<icedem::Index, icedem::Index>>& bonds,
-                               int fixed_nodes, const std::vector<V3>& load) {
+std::vector<V3> linear_statics(const std::vector<V3>& x,
+                               const std::vector<std::pair<icedem::Index, icedem::Index>>& bonds, int fixed_nodes,
+                               const std::vector<V3>& load) {
   using icedem::math::cross;
   using icedem::math::dot;
   const int n = int(x.size()), nd = 6 * n;
@@ -165,7 +172,8 @@ std::vector<V3> linear_statics(const std::vector<V3>& x, const std::vector<std::
     for (int row = p + 1; row < m; ++row)
       if (std::abs(a[std::size_t(row) * (m + 1) + p]) > std::abs(a[std::size_t(best) * (m + 1) + p])) best = row;
     if (best != p)
-      for (int col = 0; col <= m; ++col) std::swap(a[std::size_t(p) * (m + 1) + col], a[std::size_t(best) * (m + 1) + col]);
+      for (int col = 0; col <= m; ++col)
+        std::swap(a[std::size_t(p) * (m + 1) + col], a[std::size_t(best) * (m + 1) + col]);
     const double piv = a[std::size_t(p) * (m + 1) + p];
     for (int row = p + 1; row < m; ++row) {
       const double f = a[std::size_t(row) * (m + 1) + p] / piv;
@@ -214,9 +222,9 @@ TEST_CASE("cantilever: a single bonded chain matches its exact discrete solution
       CHECK(-ul[N].z == doctest::Approx(discrete).epsilon(1e-9).scale(0));
     }
     const double tip = -res.displacement[N].z;
-    MESSAGE("chain, damping " << damping << ": tip " << tip << " m, discrete " << discrete << " (rel " << tip / discrete - 1
-                              << "), Euler-Bernoulli " << euler_bernoulli << " (rel " << tip / euler_bernoulli - 1 << "), "
-                              << res.steps << " steps");
+    MESSAGE("chain, damping " << damping << ": tip " << tip << " m, discrete " << discrete << " (rel "
+                              << tip / discrete - 1 << "), Euler-Bernoulli " << euler_bernoulli << " (rel "
+                              << tip / euler_bernoulli - 1 << "), " << res.steps << " steps");
     CHECK(tip == doctest::Approx(discrete).epsilon(1e-6).scale(0));
     CHECK(tip == doctest::Approx(euler_bernoulli).epsilon(0.05).scale(0));
     // The whole deflection line, not only the tip; no motion out of the load plane.
@@ -250,8 +258,9 @@ TEST_CASE("cantilever: a beam 2 x 2 spheres thick matches the linear network sol
     tip -= res.displacement[beam.count() - layer + q].z / layer;
     ref -= u[beam.count() - layer + q].z / layer;
   }
-  MESSAGE("2 x 2 beam: tip " << tip << " m, linear network " << ref << " (rel " << tip / ref - 1 << "), Euler-Bernoulli "
-                             << euler_bernoulli << " (rel " << tip / euler_bernoulli - 1 << "), " << res.steps << " steps");
+  MESSAGE("2 x 2 beam: tip " << tip << " m, linear network " << ref << " (rel " << tip / ref - 1
+                             << "), Euler-Bernoulli " << euler_bernoulli << " (rel " << tip / euler_bernoulli - 1
+                             << "), " << res.steps << " steps");
   CHECK(tip == doctest::Approx(ref).epsilon(1e-6).scale(0));
   CHECK(tip == doctest::Approx(euler_bernoulli).epsilon(0.05).scale(0));
   CHECK(res.clamp_force.z == doctest::Approx(-P).epsilon(1e-6).scale(0));

@@ -149,7 +149,8 @@ TEST_CASE("cone scenario: a run stopped by wall_limit and resumed writes the rec
     auto faster = p;
     faster.drift_speed = 0.6;
     auto sim = Cone::build<Config>(faster);
-    CHECK_THROWS_WITH_AS(Cone::run(sim, faster, log), doctest::Contains("drift_speed (0.5 -> 0.6)"), io::ParameterError);
+    CHECK_THROWS_WITH_AS(Cone::run(sim, faster, log), doctest::Contains("drift_speed (0.5 -> 0.6)"),
+                         io::ParameterError);
   }
   {
     auto sim = Cone::build<Config>(p);
@@ -160,7 +161,8 @@ TEST_CASE("cone scenario: a run stopped by wall_limit and resumed writes the rec
     auto short_p = p;
     short_p.t_end = 0.05;  // before the checkpoint at 0.1 s
     auto sim = Cone::build<Config>(short_p);
-    CHECK_THROWS_WITH_AS(Cone::run(sim, short_p, log), doctest::Contains("the checkpoint is at t ="), io::ParameterError);
+    CHECK_THROWS_WITH_AS(Cone::run(sim, short_p, log), doctest::Contains("the checkpoint is at t ="),
+                         io::ParameterError);
   }
   p.t_end = whole_p.t_end;
   p.checkpoint_every = 0;
@@ -180,8 +182,10 @@ TEST_CASE("cone scenario: a run stopped by wall_limit and resumed writes the rec
   std::filesystem::remove_all(none.output_dir);
   none.resume = 1;
   auto fresh = Cone::build<Config>(none);
-  CHECK_THROWS_WITH_AS(Cone::run(fresh, none, log), doctest::Contains("checkpoint.bin does not exist"), io::ParameterError);
+  CHECK_THROWS_WITH_AS(Cone::run(fresh, none, log), doctest::Contains("checkpoint.bin does not exist"),
+                       io::ParameterError);
   CHECK(!std::filesystem::exists(none.output_dir));
   none.frame_every = 0.05;
-  CHECK_THROWS_WITH_AS(Cone::build<Config>(none), doctest::Contains("frame_every = 0 when resuming"), io::ParameterError);
+  CHECK_THROWS_WITH_AS(Cone::build<Config>(none), doctest::Contains("frame_every = 0 when resuming"),
+                       io::ParameterError);
 }

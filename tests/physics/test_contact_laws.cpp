@@ -250,8 +250,8 @@ TEST_CASE("a sphere just off a shared edge of a flat wall feels one Hertz contac
   const double r = 0.01;
   // 1 um to either side of a diagonal (square [0, 0.025]^2: lower triangle 2k, upper 2k + 1) and
   // of a grid line (y = 0, between squares of rows 1 and 2).
-  const std::vector<V3> points{{0.0125 + 1e-6, 0.0125 - 1e-6, 0}, {0.0125 - 1e-6, 0.0125 + 1e-6, 0},
-                               {0.0125, -1e-6, 0}, {0.0125, 1e-6, 0}};
+  const std::vector<V3> points{
+      {0.0125 + 1e-6, 0.0125 - 1e-6, 0}, {0.0125 - 1e-6, 0.0125 + 1e-6, 0}, {0.0125, -1e-6, 0}, {0.0125, 1e-6, 0}};
   SUBCASE("static overlap") {
     // Sphere on a flat: F = 4/3 E* sqrt(r) d^(3/2) (Johnson 1985, eq. 4.23); 1e-9 (round-off).
     const double d = 1e-5;
@@ -332,8 +332,9 @@ TEST_CASE_TEMPLATE_DEFINE("restitution: measured coefficient equals the set valu
     MESSAGE("e=" << e << " measured " << got[0].restitution << " at 0.2 m/s, " << got[1].restitution << " at 4 m/s");
   }
 }
-TEST_CASE_TEMPLATE_APPLY(restitution_matrix, std::tuple<icedem::contact::HertzMindlin<double>,
-                                                        icedem::contact::LinearSpringDashpot<double>>);
+TEST_CASE_TEMPLATE_APPLY(
+    restitution_matrix,
+    std::tuple<icedem::contact::HertzMindlin<double>, icedem::contact::LinearSpringDashpot<double>>);
 
 TEST_CASE_TEMPLATE_DEFINE("restitution on a wall equals the set pair value", Law, wall_restitution_matrix) {
   // Same reduced collision with m* = m, R* = r; reference: the set_pair value, 2 %. The materials
@@ -354,16 +355,17 @@ TEST_CASE_TEMPLATE_DEFINE("restitution on a wall equals the set pair value", Law
     sim.add_element({0.018, 0.006, r + 3 * v * s.dt}, r, b, {0, 0, -v});
     sim.add_wall(floor_grid(), w);
     sim.initialize();
-    const Measured got = run_collisions(sim, {{[&] { return r - sim.position(0).z; },
-                                               [&] { return icedem::math::norm(sim.force(0)); },
-                                               [&] { return sim.velocity(0).z; }, v}})
-                             .at(0);
+    const Measured got =
+        run_collisions(sim, {{[&] { return r - sim.position(0).z; }, [&] { return icedem::math::norm(sim.force(0)); },
+                              [&] { return sim.velocity(0).z; }, v}})
+            .at(0);
     CHECK(got.restitution == relative(e, 0.02));
     MESSAGE("wall e=" << e << " measured " << got.restitution);
   }
 }
-TEST_CASE_TEMPLATE_APPLY(wall_restitution_matrix, std::tuple<icedem::contact::HertzMindlin<double>,
-                                                             icedem::contact::LinearSpringDashpot<double>>);
+TEST_CASE_TEMPLATE_APPLY(
+    wall_restitution_matrix,
+    std::tuple<icedem::contact::HertzMindlin<double>, icedem::contact::LinearSpringDashpot<double>>);
 
 namespace {
 
@@ -479,15 +481,15 @@ TEST_CASE_TEMPLATE_DEFINE("incline with locked rotation: sticks for tan(theta) <
     }
   }
 }
-TEST_CASE_TEMPLATE_APPLY(incline_matrix, std::tuple<icedem::contact::HertzMindlin<double>,
-                                                    icedem::contact::LinearSpringDashpot<double>>);
+TEST_CASE_TEMPLATE_APPLY(
+    incline_matrix, std::tuple<icedem::contact::HertzMindlin<double>, icedem::contact::LinearSpringDashpot<double>>);
 
 // Regression: wall-contact history used to be kept per triangle, so a resting contact on a
 // shared grid line passing to its coplanar neighbour restarted its tangential spring and the
 // sphere crept one deflection further (16 % with the linear law). The history now follows the
 // contact onto the neighbouring triangle (WallPass, engine/wall_pass.hpp).
-TEST_CASE_TEMPLATE_DEFINE("incline: a sphere resting on a shared grid line rests at the plane's static deflection",
-                          Law, incline_grid_line_matrix) {
+TEST_CASE_TEMPLATE_DEFINE("incline: a sphere resting on a shared grid line rests at the plane's static deflection", Law,
+                          incline_grid_line_matrix) {
   const double mu = 0.3;
   // Same slope (tan = 0.4 mu) from inside a face and from a grid line, in one run; reference:
   // the static deflection m g sin(theta) / kt of a plane, 2 %.
@@ -498,5 +500,6 @@ TEST_CASE_TEMPLATE_DEFINE("incline: a sphere resting on a shared grid line rests
     MESSAGE("travel " << run.travel << " m, static deflection " << run.deflection << " m");
   }
 }
-TEST_CASE_TEMPLATE_APPLY(incline_grid_line_matrix, std::tuple<icedem::contact::HertzMindlin<double>,
-                                                              icedem::contact::LinearSpringDashpot<double>>);
+TEST_CASE_TEMPLATE_APPLY(
+    incline_grid_line_matrix,
+    std::tuple<icedem::contact::HertzMindlin<double>, icedem::contact::LinearSpringDashpot<double>>);

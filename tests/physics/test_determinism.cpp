@@ -51,7 +51,11 @@ Outcome drop_block(int steps) {
         const V3 spin{0.0, 0.0, 2.0};
         sim.add_element(p, r, ice, V3{0.3, 0.1, -3.0} + icedem::math::cross(spin, p), spin);
       }
-  sim.set_bond_params({.modulus = 1e9, .stiffness_ratio = 2.5, .radius_multiplier = 1.0, .tensile_strength = 1e6, .shear_strength = 1e6});
+  sim.set_bond_params({.modulus = 1e9,
+                       .stiffness_ratio = 2.5,
+                       .radius_multiplier = 1.0,
+                       .tensile_strength = 1e6,
+                       .shear_strength = 1e6});
   sim.bond_neighbours(0.01);
   icedem::geometry::TriangleMesh floor{"floor", {}, {}};
   const int n = 12;
@@ -71,9 +75,9 @@ Outcome drop_block(int steps) {
 }
 
 /// A floating random-packed sheet (0.4 x 0.2 x 0.06 m, 580-odd elements) pushed by a dormant
-/// reservoir at 0.3 m/s in a current into a vertical wall (touching its front at the start): water cells with added mass, skin
-/// friction, form drag on elements whose bonds broke, an absorbing band, bond dashpots, the
-/// reservoir's front released after 400 steps and ice beyond the wall retired after 800.
+/// reservoir at 0.3 m/s in a current into a vertical wall (touching its front at the start): water cells with added
+/// mass, skin friction, form drag on elements whose bonds broke, an absorbing band, bond dashpots, the reservoir's
+/// front released after 400 steps and ice beyond the wall retired after 800.
 template <class Backend>
 Outcome push_floe(int steps) {
   icedem::scenarios::PackingParams pk;
@@ -96,8 +100,13 @@ Outcome push_floe(int steps) {
   const auto first = icedem::scenarios::add_floating_sheet(sim, sheet, m, {0.3, 0, 0});
   for (std::size_t k = 0; k < sheet.packing.size(); ++k)
     if (sheet.packing.x[k].x < -0.1) sim.make_dormant(first + icedem::Index(k));
-  sim.set_bond_params({.modulus = 5e7, .tensile_strength = 2e4, .shear_strength = 6e4, .damping_normal = 0.05,
-                       .damping_shear = 0.05, .damping_twist = 0.05, .damping_bending = 0.05});
+  sim.set_bond_params({.modulus = 5e7,
+                       .tensile_strength = 2e4,
+                       .shear_strength = 6e4,
+                       .damping_normal = 0.05,
+                       .damping_shear = 0.05,
+                       .damping_twist = 0.05,
+                       .damping_bending = 0.05});
   sim.bond_neighbours(0.7);
   sim.add_wall({"wall", {{0.196, -1, -1}, {0.196, 1, -1}, {0.196, 1, 1}, {0.196, -1, 1}}, {{0, 1, 2}, {0, 2, 3}}}, m);
   sim.initialize();

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Energy conservation of undamped bonded clusters and elastic collisions under velocity Verlet.
-#include "support/doctest_config.hpp"
 #include "icedem/icedem.hpp"
+#include "support/doctest_config.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,8 @@ namespace {
 using V3 = icedem::math::Vec3<double>;
 using Bond = icedem::bonds::ParallelBond<double>;
 template <class Contact, class Backend = ICEDEM_TEST_BACKEND>
-using Pe = icedem::Policies<icedem::shapes::BondedSphere<double>, Contact, Bond, icedem::integrators::VelocityVerlet, Backend>;
+using Pe =
+    icedem::Policies<icedem::shapes::BondedSphere<double>, Contact, Bond, icedem::integrators::VelocityVerlet, Backend>;
 
 constexpr double r = 0.01;  // m
 
@@ -48,7 +49,11 @@ icedem::Simulation<Pe<icedem::contact::HertzMindlin<double>, Backend>> make_clus
         const V3 w{5 * uniform(g), 5 * uniform(g), 5 * uniform(g)};
         sim.add_element({2 * r * i, 2 * r * j, 2 * r * k}, ri, ice, v, w);
       }
-  sim.set_bond_params({.modulus = 1e9, .stiffness_ratio = 2.5, .radius_multiplier = 0.8, .tensile_strength = 1e15, .shear_strength = 1e15});
+  sim.set_bond_params({.modulus = 1e9,
+                       .stiffness_ratio = 2.5,
+                       .radius_multiplier = 0.8,
+                       .tensile_strength = 1e15,
+                       .shear_strength = 1e15});
   REQUIRE(sim.bond_neighbours(0.25) == 54);
   sim.initialize();
   return sim;
@@ -56,11 +61,11 @@ icedem::Simulation<Pe<icedem::contact::HertzMindlin<double>, Backend>> make_clus
 
 /// Energy record of a run: E(n) - E0 against the shadow-energy bound, by windows.
 struct EnergyRecord {
-  double e0 = 0;                       // J
-  std::vector<double> window_max;      // max |E - E0| / E0 in each window of the run
-  double min_excess = 0;               // min (E - E0) / E0
-  double max_over_bound = 0;           // max (E - E0) / ((dt / dt_crit)^2 E_bond)
-  double max_bond_fraction = 0;        // max E_bond / E0
+  double e0 = 0;                   // J
+  std::vector<double> window_max;  // max |E - E0| / E0 in each window of the run
+  double min_excess = 0;           // min (E - E0) / E0
+  double max_over_bound = 0;       // max (E - E0) / ((dt / dt_crit)^2 E_bond)
+  double max_bond_fraction = 0;    // max E_bond / E0
 };
 
 /// Steps the cluster `windows` x `steps` times, recording the total energy after every step.
@@ -106,10 +111,10 @@ TEST_CASE("energy: an undamped bonded cluster keeps its energy to O(dt^2), witho
   auto fine = make_cluster<ICEDEM_TEST_BACKEND>(0.05);
   REQUIRE(fine.dt() == doctest::Approx(0.5 * coarse.dt()).epsilon(1e-12).scale(0));
   const EnergyRecord f = record_energy(fine, 2 * steps, 1);
-  MESSAGE("cluster: max |E - E0| / E0 = " << c.window_max[0] << " at dt = 0.1 dt_crit, " << f.window_max[0]
-                                          << " at 0.05 (ratio " << c.window_max[0] / f.window_max[0]
-                                          << "); later windows " << c.window_max[1] << ", " << c.window_max[2] << ", "
-                                          << c.window_max[3] << "; (E - E0) / ((dt/dt_crit)^2 E_bond) <= " << c.max_over_bound);
+  MESSAGE("cluster: max |E - E0| / E0 = "
+          << c.window_max[0] << " at dt = 0.1 dt_crit, " << f.window_max[0] << " at 0.05 (ratio "
+          << c.window_max[0] / f.window_max[0] << "); later windows " << c.window_max[1] << ", " << c.window_max[2]
+          << ", " << c.window_max[3] << "; (E - E0) / ((dt/dt_crit)^2 E_bond) <= " << c.max_over_bound);
   CHECK(coarse.broken_bond_count() == 0);
   // Not vacuous: up to three quarters of the energy passes through the bonds.
   CHECK(c.max_bond_fraction > 0.5);
@@ -131,9 +136,9 @@ using Free = icedem::Policies<icedem::shapes::BondedSphere<double>, Contact, ice
                               icedem::integrators::VelocityVerlet, ICEDEM_TEST_BACKEND>;
 
 struct Collision {
-  double e0, e_after;   // kinetic energy before and after, J
-  double max_during;    // max |KE + contact energy - E0| / E0 during the run
-  V3 va, vb, wa, wb;    // velocities (m/s) and spins (rad/s) after
+  double e0, e_after;  // kinetic energy before and after, J
+  double max_during;   // max |KE + contact energy - E0| / E0 during the run
+  V3 va, vb, wa, wb;   // velocities (m/s) and spins (rad/s) after
   std::uint64_t contact_steps;
 };
 
@@ -224,8 +229,8 @@ TEST_CASE_TEMPLATE_DEFINE("energy: an elastic collision (e = 1) of free spheres 
     }
   }
 }
-TEST_CASE_TEMPLATE_APPLY(elastic_collision,
-                         std::tuple<icedem::contact::HertzMindlin<double>, icedem::contact::LinearSpringDashpot<double>>);
+TEST_CASE_TEMPLATE_APPLY(
+    elastic_collision, std::tuple<icedem::contact::HertzMindlin<double>, icedem::contact::LinearSpringDashpot<double>>);
 
 TEST_CASE("energy: the cluster run on the test backend equals the Serial oracle bit for bit") {
   auto a = make_cluster<ICEDEM_TEST_BACKEND>(0.1);

@@ -15,8 +15,8 @@ namespace {
 using namespace icedem;
 using T = double;
 using V3 = math::Vec3<T>;
-using P = Policies<shapes::BondedSphere<T>, contact::HertzMindlin<T>, bonds::ParallelBond<T>, integrators::VelocityVerlet,
-                   ICEDEM_TEST_BACKEND>;
+using P = Policies<shapes::BondedSphere<T>, contact::HertzMindlin<T>, bonds::ParallelBond<T>,
+                   integrators::VelocityVerlet, ICEDEM_TEST_BACKEND>;
 constexpr T g = 9.81, rho_i = 910.0, rho_w = 1025.0;
 constexpr T pi = 3.14159265358979323846;
 
@@ -102,8 +102,13 @@ TEST_CASE("floating sheet: every packing floats at the draft rho_i h / rho_w on 
     auto s = water();
     // Quasi-static: only the equilibrium is asked for. A band whose full rate covers the floe
     // (the rectangle lies beyond it) damps the heave critically, at 2 sqrt(rho_w g / (rho_i h)).
-    s.water.sponge = {.width = 1, .rate = 2 * std::sqrt(rho_w * g / (rho_i * sh.thickness)), .x_lo = 10, .x_hi = 11,
-                      .y_lo = -1, .y_hi = 1, .edges = 1u};
+    s.water.sponge = {.width = 1,
+                      .rate = 2 * std::sqrt(rho_w * g / (rho_i * sh.thickness)),
+                      .x_lo = 10,
+                      .x_hi = 11,
+                      .y_lo = -1,
+                      .y_hi = 1,
+                      .edges = 1u};
     auto sim = floating(sh, s);
     sim.run(static_cast<std::uint64_t>(1.5 / sim.dt()));
     const T settled = bottom_above_draft(sim, sh);
@@ -119,7 +124,8 @@ TEST_CASE("floating sheet: every packing floats at the draft rho_i h / rho_w on 
   }
 }
 
-TEST_CASE("floating sheet: heave period 2 pi sqrt((rho_i h + rho_w L_a) / (rho_w g)) with the added mass of the water") {
+TEST_CASE(
+    "floating sheet: heave period 2 pi sqrt((rho_i h + rho_w L_a) / (rho_w g)) with the added mass of the water") {
   // A column of mass rho_i h and added mass rho_w L_a per unit area on the spring rho_w g:
   // undamped simple harmonic heave (the foundation is linear while the bottom stays wet and
   // the top dry).
@@ -148,7 +154,8 @@ TEST_CASE("floating sheet: heave period 2 pi sqrt((rho_i h + rho_w L_a) / (rho_w
   }
 }
 
-TEST_CASE("floating sheet: a floe at rest in a current is dragged by skin friction on its bottom, 1/2 rho_w C_w A |u| u") {
+TEST_CASE(
+    "floating sheet: a floe at rest in a current is dragged by skin friction on its bottom, 1/2 rho_w C_w A |u| u") {
   // Intact floe: no exposed edge, so no form drag. M dv/dt = 1/2 rho_w C_w A (U - v)^2 with
   // M = rho_i h A gives U - v(t) = U / (1 + k U t), k = rho_w C_w / (2 rho_i h)
   // (McPhee 1980; Lu et al. 2011). C_w is large here to keep the test short.
@@ -236,7 +243,8 @@ TEST_CASE("floating sheet: after an edge pulse its flexural ringing decays at th
   auto zeta_of = [&](T k, T m) { return 0.5 * beta * std::sqrt(k / m); };
   Settings<T> s = water();
   scenarios::PackingParams pk;
-  sh.built = scenarios::floating_sheet(-sh.length / 2, -sh.width / 2, sh.length, sh.width, sh.thickness, r, pk, rho_i, rho_w, 0);
+  sh.built = scenarios::floating_sheet(-sh.length / 2, -sh.width / 2, sh.length, sh.width, sh.thickness, r, pk, rho_i,
+                                       rho_w, 0);
   Simulation<P> sim(s);
   auto ice = contact::sea_ice();
   ice.density = sh.built.element_density;
@@ -281,8 +289,8 @@ TEST_CASE("floating sheet: after an edge pulse its flexural ringing decays at th
     ste += (tm[k] - mt) * (em[k] - me);
   }
   const T zeta = -(ste / stt) / (2 * omega);  // energy ~ exp(-2 zeta omega t)
-  MESSAGE("first flexural mode " << omega / (2 * pi) << " Hz: damping ratio " << zeta << ", Rayleigh beta w / 2 = "
-                                 << beta * omega / 2 << " (" << tm.size() << " maxima)");
+  MESSAGE("first flexural mode " << omega / (2 * pi) << " Hz: damping ratio " << zeta
+                                 << ", Rayleigh beta w / 2 = " << beta * omega / 2 << " (" << tm.size() << " maxima)");
   CHECK(zeta == doctest::Approx(beta * omega / 2).epsilon(0.2).scale(0));
 }
 
@@ -296,8 +304,8 @@ TEST_CASE("floating sheet: the absorbing band damps at rate (1 - d/w)^2 into the
   sp.y_hi = 2;
   sp.edges = 2u | 4u | 8u;  // rear and both sides; the front (x_lo) open
   CHECK(sp.damping_rate({0, 0, 0}) == 0.0);
-  CHECK(sp.damping_rate({-4.9, 0, 0}) == 0.0);           // no band at x_lo
-  CHECK(sp.damping_rate({4.0, 0, 0}) == 0.0);            // band's inner edge
+  CHECK(sp.damping_rate({-4.9, 0, 0}) == 0.0);  // no band at x_lo
+  CHECK(sp.damping_rate({4.0, 0, 0}) == 0.0);   // band's inner edge
   CHECK(sp.damping_rate({4.5, 0, 0}) == doctest::Approx(2.0).scale(0));
   CHECK(sp.damping_rate({5.5, 0, 0}) == doctest::Approx(8.0).scale(0));  // beyond the rectangle: the full rate
   CHECK(sp.damping_rate({0, -1.75, 0}) == doctest::Approx(8.0 * 0.75 * 0.75).scale(0));

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Virtual ice laboratory: quasi-static loading, strength scaling, E from compression and bending.
-#include "support/doctest_config.hpp"
 #include "icedem/icedem.hpp"
 #include "icedem/scenarios/three_point_bending.hpp"
 #include "icedem/scenarios/uniaxial_compression.hpp"
+#include "support/doctest_config.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -16,9 +16,9 @@
 
 namespace {
 
-using Config = icedem::Policies<icedem::shapes::BondedSphere<double>, icedem::contact::HertzMindlin<double>,
-                                icedem::bonds::ParallelBond<double>, icedem::integrators::VelocityVerlet,
-                                ICEDEM_TEST_BACKEND>;
+using Config =
+    icedem::Policies<icedem::shapes::BondedSphere<double>, icedem::contact::HertzMindlin<double>,
+                     icedem::bonds::ParallelBond<double>, icedem::integrators::VelocityVerlet, ICEDEM_TEST_BACKEND>;
 using Uc = icedem::scenarios::UniaxialCompression;
 using Tpb = icedem::scenarios::ThreePointBending;
 
@@ -189,8 +189,8 @@ TEST_CASE("ice lab: a bending beam fails at mid-span") {
   // peak moment). Asserted: first break within L0/6, at least 75 % of the breaks within it.
   const auto& b = bending_base();
   const double l0 = bending_params().span;
-  MESSAGE("first break at x = " << b.first_break_x << " m; " << 100 * b.middle_third_fraction << " % of "
-                                << b.broken << " broken bonds in the middle third");
+  MESSAGE("first break at x = " << b.first_break_x << " m; " << 100 * b.middle_third_fraction << " % of " << b.broken
+                                << " broken bonds in the middle third");
   CHECK(b.broken > 0);
   CHECK(std::abs(b.first_break_x) < l0 / 6);
   CHECK(b.middle_third_fraction >= 0.75);

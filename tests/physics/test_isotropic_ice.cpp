@@ -16,8 +16,8 @@ namespace {
 
 using namespace icedem;
 using T = double;
-using P = Policies<shapes::BondedSphere<T>, contact::HertzMindlin<T>, bonds::ParallelBond<T>, integrators::VelocityVerlet,
-                   ICEDEM_TEST_BACKEND>;
+using P = Policies<shapes::BondedSphere<T>, contact::HertzMindlin<T>, bonds::ParallelBond<T>,
+                   integrators::VelocityVerlet, ICEDEM_TEST_BACKEND>;
 
 struct Bonds {
   T modulus, tensile, shear;
@@ -43,7 +43,8 @@ std::vector<T> crack_azimuths(const scenarios::PackingParams& pk, const Bonds& b
     const T rho = std::hypot(x.x, x.y);
     if (rho > R || rho < a) continue;
     const bool rim = rho < a + 2 * r;
-    const Index id = sim.add_element(x, sp.radius[k], m, rim ? math::Vec3<T>{vr * x.x / rho, vr * x.y / rho, 0} : math::Vec3<T>{});
+    const Index id =
+        sim.add_element(x, sp.radius[k], m, rim ? math::Vec3<T>{vr * x.x / rho, vr * x.y / rho, 0} : math::Vec3<T>{});
     if (rim) sim.prescribe(id, true, true);
   }
   sim.set_bond_params({.modulus = b.modulus, .tensile_strength = b.tensile, .shear_strength = b.shear});
@@ -77,7 +78,9 @@ T pooled_sixfold(const scenarios::PackingParams& base, const Bonds& b, int seeds
 
 }  // namespace
 
-TEST_CASE("isotropic ice: a radially loaded plate cracks along the lattice rows of HCP, in no preferred direction in a random packing") {
+TEST_CASE(
+    "isotropic ice: a radially loaded plate cracks along the lattice rows of HCP, in no preferred direction in a "
+    "random packing") {
   // Each packing with the bonds the virtual laboratory calibrated for it at D/h = 0.267 (model
   // ice: E = 83 MPa, sigma_c = 167 kPa, sigma_f = 50 kPa; docs/ice-laboratory.md).
   scenarios::PackingParams hcp;
@@ -92,7 +95,7 @@ TEST_CASE("isotropic ice: a radially loaded plate cracks along the lattice rows 
   random.max_sweeps = 200;
   const T six_random = pooled_sixfold(random, {1.6015e8, 54.244e3, 425.02e3}, 8);
   MESSAGE("six-fold order of the crack azimuths: HCP " << six_hcp << ", jittered HCP (4 seeds) " << six_jittered
-                                                        << ", random (8 seeds) " << six_random);
+                                                       << ", random (8 seeds) " << six_random);
   // HCP: a six-armed star along its rows (measured 0.43; its arms are wedges a few rows wide).
   CHECK(six_hcp > 0.3);
   // Jitter of 5 % of r keeps the lattice's bonds, and its star (measured 0.56): no remedy.
@@ -125,8 +128,8 @@ TEST_CASE("isotropic ice: the bonds of the random packing point in every horizon
       ++n;
     }
   const T noise = 1 / std::sqrt(T(n));
-  MESSAGE(n << " bonds (" << 2.0 * n / sp.size() << " per sphere): |2| " << std::abs(z2) / n << ", |4| " << std::abs(z4) / n
-            << ", |6| " << std::abs(z6) / n << ", 1/sqrt(bonds) " << noise);
+  MESSAGE(n << " bonds (" << 2.0 * n / sp.size() << " per sphere): |2| " << std::abs(z2) / n << ", |4| "
+            << std::abs(z4) / n << ", |6| " << std::abs(z6) / n << ", 1/sqrt(bonds) " << noise);
   CHECK(std::abs(z2) / n < 3 * noise);
   CHECK(std::abs(z4) / n < 3 * noise);
   CHECK(std::abs(z6) / n < 3 * noise);

@@ -19,9 +19,9 @@ using V3 = icedem::math::Vec3<double>;
 using icedem::Index;
 using icedem::contact::Material;
 using Pair = std::pair<Index, Index>;
-using NeighborPolicies = icedem::Policies<icedem::shapes::BondedSphere<double>, icedem::contact::HertzMindlin<double>,
-                                          icedem::bonds::NoBond<double>, icedem::integrators::VelocityVerlet,
-                                          ICEDEM_TEST_BACKEND>;
+using NeighborPolicies =
+    icedem::Policies<icedem::shapes::BondedSphere<double>, icedem::contact::HertzMindlin<double>,
+                     icedem::bonds::NoBond<double>, icedem::integrators::VelocityVerlet, ICEDEM_TEST_BACKEND>;
 using NeighborSim = icedem::Simulation<NeighborPolicies>;
 
 /// Uniform double in [0, 1) from the top 53 bits of a 64-bit Mersenne twister (the same
@@ -164,10 +164,9 @@ std::string layout_name(Layout l) {
 TEST_CASE("pair list of a bonded packing: brute force within ri + rj + skin, less the bonded pairs") {
   // A bond's pair is the bond's (BondPass), so the contact list holds exactly the near pairs
   // that no bond joins; the bonds are those of bond_neighbours (gap above -0.1 min(ri, rj)).
-  using BondedSim = icedem::Simulation<icedem::Policies<icedem::shapes::BondedSphere<double>,
-                                                        icedem::contact::HertzMindlin<double>,
-                                                        icedem::bonds::ParallelBond<double>,
-                                                        icedem::integrators::VelocityVerlet, ICEDEM_TEST_BACKEND>>;
+  using BondedSim = icedem::Simulation<
+      icedem::Policies<icedem::shapes::BondedSphere<double>, icedem::contact::HertzMindlin<double>,
+                       icedem::bonds::ParallelBond<double>, icedem::integrators::VelocityVerlet, ICEDEM_TEST_BACKEND>>;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     CAPTURE(seed);
     const Config c = make_config(Layout::clustered, seed, 400, false);
@@ -408,8 +407,8 @@ void check_sphere_shear(const ShearRun& run, std::size_t on, double speed) {
   // The normal and the overlap turn and shrink by ~1e-8 over the run; the spring follows.
   CHECK(worst_n < 1e-6);
   CHECK(worst_t < 1e-6);
-  MESSAGE("element " << on << ": worst relative error of Fn " << worst_n << ", of Ft " << worst_t << ", "
-                     << slipping << " slipping steps of " << run.force.size());
+  MESSAGE("element " << on << ": worst relative error of Fn " << worst_n << ", of Ft " << worst_t << ", " << slipping
+                     << " slipping steps of " << run.force.size());
 }
 
 }  // namespace

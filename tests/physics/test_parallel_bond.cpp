@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Parallel bond of two spheres under imposed motion: stiffness, failure and objectivity.
-#include "support/doctest_config.hpp"
 #include "icedem/icedem.hpp"
+#include "support/doctest_config.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -55,7 +55,11 @@ Sim make_pair(const Imposed& m, double tensile = unbreakable, double shear = unb
   const auto ice = sim.add_material(bond_test_ice());
   const auto a = sim.add_element({0, 0, 0}, r, ice, m.va, m.wa);
   const auto b = sim.add_element({L0, 0, 0}, r, ice, m.vb, m.wb);
-  sim.set_bond_params({.modulus = E_b, .stiffness_ratio = ratio, .radius_multiplier = 1.0, .tensile_strength = tensile, .shear_strength = shear});
+  sim.set_bond_params({.modulus = E_b,
+                       .stiffness_ratio = ratio,
+                       .radius_multiplier = 1.0,
+                       .tensile_strength = tensile,
+                       .shear_strength = shear});
   sim.add_bond(a, b);
   sim.prescribe(a, true, true);
   sim.prescribe(b, true, true);
@@ -151,7 +155,11 @@ TEST_CASE("parallel bond: stiffness of each load path under imposed motion") {
       const auto ice = sim.add_material(bond_test_ice());
       sim.add_element({0, 0, 0}, ra, ice, m.va, m.wa);
       sim.add_element({len0, 0, 0}, rb, ice, m.vb, m.wb);
-      sim.set_bond_params({.modulus = E_b, .stiffness_ratio = ratio, .radius_multiplier = lambda, .tensile_strength = unbreakable, .shear_strength = unbreakable});
+      sim.set_bond_params({.modulus = E_b,
+                           .stiffness_ratio = ratio,
+                           .radius_multiplier = lambda,
+                           .tensile_strength = unbreakable,
+                           .shear_strength = unbreakable});
       REQUIRE(sim.bond_neighbours(0.2) == 1);
       sim.prescribe(0, true, true);
       sim.prescribe(1, true, true);
@@ -331,7 +339,11 @@ TEST_CASE("parallel bond: a rigid rotation of the bonded pair produces no load")
   const V3 xa{-rho, 0, 0}, xb{rho, 0, 0};
   sim.add_element(xa, r, ice, {0, -w * rho, 0}, {0, 0, w});
   sim.add_element(xb, r, ice, {0, w * rho, 0}, {0, 0, w});
-  sim.set_bond_params({.modulus = E_b, .stiffness_ratio = ratio, .radius_multiplier = 1.0, .tensile_strength = 1e6, .shear_strength = 1e6});
+  sim.set_bond_params({.modulus = E_b,
+                       .stiffness_ratio = ratio,
+                       .radius_multiplier = 1.0,
+                       .tensile_strength = 1e6,
+                       .shear_strength = 1e6});
   sim.add_bond(0, 1);
   sim.prescribe(0, false, true);
   sim.prescribe(1, false, true);

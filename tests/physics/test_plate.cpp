@@ -82,9 +82,9 @@ TEST_CASE("plate: a floating strip under a point load deflects as a beam on an e
     auto b = Strip::build<Config>(p);
     std::ostringstream log;
     const auto r = Strip::run(b, p, log);
-    MESSAGE(std::string(at) << ": " << r.elements << " elements, 1/lambda " << 1 / lambda << " m; w under the load " << r.w_load
-               << " m (Hetenyi " << r.w_load_reference << " m), first zero " << r.zero_crossing << " m ("
-               << r.zero_crossing_reference << " m)");
+    MESSAGE(std::string(at) << ": " << r.elements << " elements, 1/lambda " << 1 / lambda << " m; w under the load "
+                            << r.w_load << " m (Hetenyi " << r.w_load_reference << " m), first zero " << r.zero_crossing
+                            << " m (" << r.zero_crossing_reference << " m)");
     // REFERENCE.md: w(0) = P lambda / (2 k) inside, 2 P lambda / k at a free end; w = 0 first at
     // lambda x = 3 pi / 4 inside, pi / 2 at the end.
     CHECK(r.w_load == doctest::Approx(r.w_load_reference).epsilon(0.05).scale(0));
@@ -92,7 +92,8 @@ TEST_CASE("plate: a floating strip under a point load deflects as a beam on an e
   }
 }
 
-TEST_CASE("plate: a floating strip loaded at its free end fails at lambda x = pi / 4 under the load of sigma_f b h^2 / 6") {
+TEST_CASE(
+    "plate: a floating strip loaded at its free end fails at lambda x = pi / 4 under the load of sigma_f b h^2 / 6") {
   // |M|max = 0.3224 P / lambda at lambda x = pi / 4 (Hetenyi; REFERENCE.md) reaching
   // sigma_f b h^2 / 6. Which beam stress is sigma_f? Against the laboratory's first-crack stress
   // the strip's first tensile break came at -10 % and its capacity at +4 %; against the peak
@@ -110,13 +111,12 @@ TEST_CASE("plate: a floating strip loaded at its free end fails at lambda x = pi
   auto b = Strip::build<Config>(p);
   std::ostringstream log;
   const auto r = Strip::run(b, p, log);
-  MESSAGE("laboratory first-crack stress " << lab.first_crack_strength << " Pa (peak " << lab.flexural_strength
-                                            << " Pa); first tensile break at " << r.failure_load << " N, "
-                                            << r.failure_distance << " m from the end; capacity " << r.capacity
-                                            << " N; reference " << r.failure_load_reference << " N at "
-                                            << r.failure_distance_reference << " m (from the peak stress: "
-                                            << r.failure_load_reference * lab.flexural_strength / lab.first_crack_strength
-                                            << " N)");
+  MESSAGE("laboratory first-crack stress "
+          << lab.first_crack_strength << " Pa (peak " << lab.flexural_strength << " Pa); first tensile break at "
+          << r.failure_load << " N, " << r.failure_distance << " m from the end; capacity " << r.capacity
+          << " N; reference " << r.failure_load_reference << " N at " << r.failure_distance_reference
+          << " m (from the peak stress: " << r.failure_load_reference * lab.flexural_strength / lab.first_crack_strength
+          << " N)");
   CHECK(r.failure_distance == doctest::Approx(r.failure_distance_reference).epsilon(0.2).scale(0));
   CHECK(r.capacity == doctest::Approx(r.failure_load_reference).epsilon(0.2).scale(0));
   CHECK(r.failure_load == doctest::Approx(r.failure_load_reference).epsilon(0.2).scale(0));

@@ -14,8 +14,8 @@ namespace {
 using namespace icedem;
 using T = double;
 using V3 = math::Vec3<T>;
-using P = Policies<shapes::BondedSphere<T>, contact::HertzMindlin<T>, bonds::ParallelBond<T>, integrators::VelocityVerlet,
-                   ICEDEM_TEST_BACKEND>;
+using P = Policies<shapes::BondedSphere<T>, contact::HertzMindlin<T>, bonds::ParallelBond<T>,
+                   integrators::VelocityVerlet, ICEDEM_TEST_BACKEND>;
 
 constexpr T r = 0.02;
 const V3 drive{0.2, 0, 0};  // m/s
@@ -47,7 +47,8 @@ Simulation<P> slab(bool dormant) {
 
 }  // namespace
 
-TEST_CASE("reservoir: a dormant rear drives the live ice exactly as prescribed elements do, and its own bonds cost nothing") {
+TEST_CASE(
+    "reservoir: a dormant rear drives the live ice exactly as prescribed elements do, and its own bonds cost nothing") {
   auto a = slab(false), b = slab(true);
   CHECK(a.dt() == b.dt());  // the power iteration skips dormant-dormant bonds: they hold no free degree
   CHECK(b.live_count() < b.size());
@@ -59,8 +60,8 @@ TEST_CASE("reservoir: a dormant rear drives the live ice exactly as prescribed e
   std::size_t live = 0;
   bool same = true;
   for (std::size_t k = 0; k < sa.x.size(); ++k) {
-    same = same && sa.x[k].x == sb.x[k].x && sa.x[k].y == sb.x[k].y && sa.x[k].z == sb.x[k].z && sa.v[k].x == sb.v[k].x &&
-           sa.v[k].z == sb.v[k].z;
+    same = same && sa.x[k].x == sb.x[k].x && sa.x[k].y == sb.x[k].y && sa.x[k].z == sb.x[k].z &&
+           sa.v[k].x == sb.v[k].x && sa.v[k].z == sb.v[k].z;
     live += sa.v[k].x != drive.x;
   }
   MESSAGE(live << " elements moved off the drive's velocity; " << b.broken_bond_count() << " bonds broke");
@@ -112,7 +113,8 @@ TEST_CASE("reservoir: a run that released and retired elements continues bit for
   resumed.run(150);
   const auto a = uncut.state(), b = resumed.state();
   bool same = true;
-  for (std::size_t k = 0; k < a.x.size(); ++k) same = same && a.x[k].x == b.x[k].x && a.x[k].z == b.x[k].z && a.v[k].x == b.v[k].x;
+  for (std::size_t k = 0; k < a.x.size(); ++k)
+    same = same && a.x[k].x == b.x[k].x && a.x[k].z == b.x[k].z && a.v[k].x == b.v[k].x;
   CHECK(same);
   CHECK(uncut.live_count() == resumed.live_count());
   std::filesystem::remove(file);

@@ -28,7 +28,11 @@ Simulation<Bonded> bonded_pair(const Settings<T>& s, double r) {
   const unsigned ice = sim.add_material(contact::sea_ice());
   sim.add_element({0, 0, 0}, r, ice);
   sim.add_element({2 * r, 0, 0}, r, ice);
-  sim.set_bond_params({.modulus = 1e9, .stiffness_ratio = 2.5, .radius_multiplier = 1.0, .tensile_strength = 1e6, .shear_strength = 1e6});
+  sim.set_bond_params({.modulus = 1e9,
+                       .stiffness_ratio = 2.5,
+                       .radius_multiplier = 1.0,
+                       .tensile_strength = 1e6,
+                       .shear_strength = 1e6});
   sim.add_bond(0, 1);
   return sim;
 }
@@ -49,8 +53,8 @@ TEST_CASE("time step: automatic step is dt_safety x 2 / omega_max of the bonded 
   const double m = 910.0 * 4.0 / 3.0 * math::pi<double> * r * r * r, inertia = 0.4 * m * r * r;
   const double a = math::pi<double> * r * r, kn = 1e9 / (2 * r), ks = kn / 2.5;
   const double i_b = math::pi<double> * std::pow(r, 4) / 4, j_b = 2 * i_b;
-  const double lambda = std::max({2 * kn * a / m, ks * a * (2 / m + 2 * r * r / inertia), 2 * kn * i_b / inertia,
-                                  2 * ks * j_b / inertia});
+  const double lambda = std::max(
+      {2 * kn * a / m, ks * a * (2 / m + 2 * r * r / inertia), 2 * kn * i_b / inertia, 2 * ks * j_b / inertia});
   CHECK(lambda == doctest::Approx(7 * ks * a / m).epsilon(1e-12));
   // The Hertz contact's Rayleigh time for ice (E = 1 GPa) is larger, so the bond sets dt.
   // Power iteration stops at a relative change of 1e-4 of the Rayleigh quotient.
@@ -78,8 +82,13 @@ TEST_CASE("time step: a bonded HCP sheet is stable just below the critical step 
       return double(state) / 4294967296.0 - 0.5;
     };
     for (const auto& q : scenarios::hcp_packing({0.3, 0.3, 0.15, 0.02}))
-      sim.add_element({q.x, q.y, q.z}, 0.02, m, {1e-4 * u(), 1e-4 * u(), 1e-4 * u()}, {0.01 * u(), 0.01 * u(), 0.01 * u()});
-    sim.set_bond_params({.modulus = 1.44e8, .stiffness_ratio = 2.5, .radius_multiplier = 1.0, .tensile_strength = 1e15, .shear_strength = 1e15});
+      sim.add_element({q.x, q.y, q.z}, 0.02, m, {1e-4 * u(), 1e-4 * u(), 1e-4 * u()},
+                      {0.01 * u(), 0.01 * u(), 0.01 * u()});
+    sim.set_bond_params({.modulus = 1.44e8,
+                         .stiffness_ratio = 2.5,
+                         .radius_multiplier = 1.0,
+                         .tensile_strength = 1e15,
+                         .shear_strength = 1e15});
     sim.bond_neighbours(1e-6);
     sim.initialize();
     REQUIRE(sim.size() == 216);
@@ -131,7 +140,8 @@ TEST_CASE("time step: bond dashpots shorten the critical step to 2 (sqrt(1 + zet
       return double(state) / 4294967296.0 - 0.5;
     };
     for (const auto& q : scenarios::hcp_packing({0.3, 0.3, 0.15, 0.02}))
-      sim.add_element({q.x, q.y, q.z}, r, m, {1e-4 * u(), 1e-4 * u(), 1e-4 * u()}, {0.01 * u(), 0.01 * u(), 0.01 * u()});
+      sim.add_element({q.x, q.y, q.z}, r, m, {1e-4 * u(), 1e-4 * u(), 1e-4 * u()},
+                      {0.01 * u(), 0.01 * u(), 0.01 * u()});
     auto zeta = [&](double k, double mm) { return 0.5 * beta * std::sqrt(k / mm); };
     sim.set_bond_params({.modulus = eb,
                          .tensile_strength = 1e15,

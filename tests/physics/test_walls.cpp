@@ -19,9 +19,9 @@ using P = icedem::Policies<icedem::shapes::BondedSphere<T>, icedem::contact::Her
                            icedem::integrators::VelocityVerlet, ICEDEM_TEST_BACKEND>;
 using icedem::geometry::TriangleMesh;
 constexpr T pi = 3.14159265358979323846;
-constexpr T radius = 0.05;             // m
-constexpr T overlap = 0.01 * radius;   // m, prescribed indentation into the floor z = 0
-constexpr T dt = 5e-5;                 // s, below the Rayleigh step of a 5 cm ice sphere
+constexpr T radius = 0.05;            // m
+constexpr T overlap = 0.01 * radius;  // m, prescribed indentation into the floor z = 0
+constexpr T dt = 5e-5;                // s, below the Rayleigh step of a 5 cm ice sphere
 
 T norm(const V3& a) { return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z); }
 
@@ -217,9 +217,9 @@ TEST_CASE("spheres held at random points near the edges and vertices of a mesh f
       worst = std::max(worst, dev);
       if (dev > 1e-9) ++bad;
     }
-    MESSAGE(std::string(alternate ? "alternating grid" : "grid") << ": " << bad << " of " << forces.size()
-                                                                 << " spheres off the single-plane force; largest "
-                                                                 << "deviation " << worst);
+    MESSAGE(std::string(alternate ? "alternating grid" : "grid")
+            << ": " << bad << " of " << forces.size() << " spheres off the single-plane force; largest "
+            << "deviation " << worst);
     CHECK(bad == 0);
   }
 }

@@ -46,7 +46,8 @@ icedem::analysis::BreakLogFrame frame() {
 
 }  // namespace
 
-TEST_CASE("break log: tensile breaks linked in the drifting ice form cracks with their length, direction and distance") {
+TEST_CASE(
+    "break log: tensile breaks linked in the drifting ice form cracks with their length, direction and distance") {
   const auto cracks = icedem::analysis::crack_clusters(synthetic_log(), frame());
   REQUIRE(cracks.size() == 4);  // A, the late break, B, C
   const auto& a = cracks[0];

@@ -214,8 +214,8 @@ TEST_CASE("mesh tools: transforms keep the volume, append adds it, open edges ar
     msg = e.what();
   }
   CHECK(msg.find("pile wall") != std::string::npos);
-  CHECK(msg.find("3 of ") != std::string::npos);           // 3 mis-oriented edges
-  CHECK(msg.find("(0, 0, 0) m") != std::string::npos);     // the bottom pole is on one of them
+  CHECK(msg.find("3 of ") != std::string::npos);        // 3 mis-oriented edges
+  CHECK(msg.find("(0, 0, 0) m") != std::string::npos);  // the bottom pole is on one of them
   CHECK(msg.find("expected 1 and 1") != std::string::npos);
 
   // Removing a triangle leaves 3 boundary edges.

@@ -6,7 +6,8 @@
 
 #include "icedem/scenarios/specimen.hpp"
 
-TEST_CASE("packing cache: a random packing read back equals the generated one bit for bit, another seed does not match it") {
+TEST_CASE(
+    "packing cache: a random packing read back equals the generated one bit for bit, another seed does not match it") {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "icedem_packing_cache_test";
   fs::remove_all(dir);

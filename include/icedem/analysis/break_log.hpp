@@ -35,7 +35,7 @@ struct BreakLogFrame {
   double half_width = std::numeric_limits<double>::infinity();  ///< the sides lie at |y| = this, m
   /// World x of the domain's rear boundary at time t, m (-inf: none).
   std::function<double(double)> rear = [](double) { return -std::numeric_limits<double>::infinity(); };
-  double boundary_margin = 0;   ///< a crack within this of a side or the rear reaches it, m
+  double boundary_margin = 0;  ///< a crack within this of a side or the rear reaches it, m
 };
 
 /// A crack: tensile breaks linked by distance and time (BreakLogFrame), in the ice's frame.

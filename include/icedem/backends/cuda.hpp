@@ -29,8 +29,10 @@ inline constexpr unsigned block_threads = 256;
 /// 65536 / (256 * blocks) per thread (__launch_bounds__); 1 leaves the compiler free.
 template <class F>
 constexpr int min_blocks() {
-  if constexpr (requires { F::cuda_min_blocks; }) return F::cuda_min_blocks;
-  else return 1;
+  if constexpr (requires { F::cuda_min_blocks; })
+    return F::cuda_min_blocks;
+  else
+    return 1;
 }
 
 template <int MinBlocks, class F>
@@ -54,10 +56,11 @@ struct Cuda {
   template <class F>
   static void for_each(std::size_t n, const F& f) {
     if (n == 0) return;
-    if (n > 0xffffffffu) throw std::length_error("Cuda::for_each: " + std::to_string(n) + " indices exceed the 32-bit index");
+    if (n > 0xffffffffu)
+      throw std::length_error("Cuda::for_each: " + std::to_string(n) + " indices exceed the 32-bit index");
     const auto blocks = static_cast<unsigned>((n + cuda_detail::block_threads - 1) / cuda_detail::block_threads);
-    cuda_detail::for_each_kernel<cuda_detail::min_blocks<F>()><<<blocks, cuda_detail::block_threads>>>(
-        f, static_cast<std::uint32_t>(n));
+    cuda_detail::for_each_kernel<cuda_detail::min_blocks<F>()>
+        <<<blocks, cuda_detail::block_threads>>>(f, static_cast<std::uint32_t>(n));
     const cudaError_t err = cudaGetLastError();
     if (err != cudaSuccess) throw std::runtime_error(std::string("CUDA launch error: ") + cudaGetErrorString(err));
   }

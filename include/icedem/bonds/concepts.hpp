@@ -35,9 +35,8 @@ enum class BreakMode : unsigned char { intact = 0, tension = 1, shear = 2 };
 /// update(Params, Kinematics, State&, dt) -> BondLoad, breaking the bond in State when its
 /// failure criterion is met (a broken bond stays broken and carries nothing).
 template <class L>
-concept BondModel = requires(const L law, const typename L::Params& p,
-                             const BondKinematics<typename L::scalar>& k, typename L::State& s,
-                             typename L::scalar dt) {
+concept BondModel = requires(const L law, const typename L::Params& p, const BondKinematics<typename L::scalar>& k,
+                             typename L::State& s, typename L::scalar dt) {
   typename L::scalar;
   typename L::Params;
   typename L::State;

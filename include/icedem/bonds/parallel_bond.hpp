@@ -11,11 +11,11 @@ namespace icedem::bonds {
 
 /// Parallel bond between two spheres (Potyondy & Cundall 2004, Int. J. Rock Mech. 41, 1329):
 /// a cylinder of radius R = lambda min(Ri, Rj) with normal and shear stiffness per area
-/// kn = E_b / L0 (L0 the centre distance at creation, Ri + Rj for touching spheres), ks = kn / (kn/ks); A = pi R^2, I = pi R^4 / 4, J = pi R^4 / 2.
-/// Normal force from the current length (no drift), shear force and moments incremental, all
-/// carried in the rotating bond frame so that a rigid rotation produces no load.
-/// Failure (source paper eq. 1): sigma = Fn/A + |Ms| R / I >= tensile strength, or
-/// tau = |Fs|/A + |Mn| R / J >= shear strength, with Fn > 0 in tension.
+/// kn = E_b / L0 (L0 the centre distance at creation, Ri + Rj for touching spheres), ks = kn / (kn/ks); A = pi R^2, I =
+/// pi R^4 / 4, J = pi R^4 / 2. Normal force from the current length (no drift), shear force and moments incremental,
+/// all carried in the rotating bond frame so that a rigid rotation produces no load. Failure (source paper eq. 1):
+/// sigma = Fn/A + |Ms| R / I >= tensile strength, or tau = |Fs|/A + |Mn| R / J >= shear strength, with Fn > 0 in
+/// tension.
 template <class T>
 struct ParallelBond {
   using scalar = T;
@@ -44,11 +44,11 @@ struct ParallelBond {
 
   /// Per-bond state: geometry at creation and the incremental loads, SI.
   struct State {
-    T length0 = T(0);            ///< centre distance at creation, m
-    T radius = T(0);             ///< bond radius, m
-    math::Vec3<T> normal;        ///< bond axis at the last step, from i to j
-    math::Vec3<T> shear_force;   ///< N, on i
-    math::Vec3<T> moment;        ///< N m, twisting + bending couple on i
+    T length0 = T(0);           ///< centre distance at creation, m
+    T radius = T(0);            ///< bond radius, m
+    math::Vec3<T> normal;       ///< bond axis at the last step, from i to j
+    math::Vec3<T> shear_force;  ///< N, on i
+    math::Vec3<T> moment;       ///< N m, twisting + bending couple on i
     BreakMode mode = BreakMode::intact;
   };
 
@@ -154,7 +154,7 @@ struct ParallelBond {
     const T inv_ratio = T(1) / std::sqrt(p.stiffness_ratio);
     const T c_n = T(2) * p.damping_normal * root_t, c_s = T(2) * p.damping_shear * root_t * inv_ratio;
     const T c_t = T(2) * p.damping_twist * root_r * inv_ratio * T(0.7071067811865476);  // sqrt(1/2)
-    const T c_b = p.damping_bending * root_r;                                          // 2 sqrt(1/4)
+    const T c_b = p.damping_bending * root_r;                                           // 2 sqrt(1/4)
     const T vn = math::dot(vrel, n);
     const math::Vec3<T> dw = k.wj - k.wi;
     const T dwn = math::dot(dw, n);

@@ -52,7 +52,9 @@ concept ContactModel = requires(const L law, const PairMaterial<typename L::scal
   /// Critical time step (s) of an element of material m, radius r (m) and mass (kg) in contact,
   /// with pair properties pm, with a like element or (wall = true) a wall; the step loop
   /// refuses a step above the smallest over all pairs that can occur.
-  { L::critical_time_step(Material{}, PairMaterial<double>{}, double{}, double{}, bool{}) } -> std::convertible_to<double>;
+  {
+    L::critical_time_step(Material{}, PairMaterial<double>{}, double{}, double{}, bool{})
+    } -> std::convertible_to<double>;
   /// Dimensionless damping constant that reproduces restitution e (solved on the host).
   { L::damping_for_restitution(double{}) } -> std::convertible_to<double>;
 };

@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <map>
-#include <tuple>
 #include <stdexcept>
+#include <tuple>
 
 namespace icedem::contact::detail {
 

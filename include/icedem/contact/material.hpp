@@ -14,34 +14,34 @@ namespace icedem::contact {
 /// Bulk material of an element or a wall (SI units).
 struct Material {
   std::string name = "ice";
-  double density = 910.0;          ///< kg/m^3; first-year sea ice 900-920 (REFERENCE.md)
-  double youngs_modulus = 1.0e9;   ///< Pa; contact (not bond) modulus
-  double poisson_ratio = 0.3;      ///< -
-  double friction = 0.2;           ///< Coulomb coefficient against the same material, -
-  double restitution = 0.3;        ///< normal coefficient of restitution against the same material, -
-  double rolling_friction = 0.0;   ///< rolling resistance coefficient (Ai et al. 2011), -
-  double linear_stiffness = 0.0;   ///< N/m, normal spring of the linear law; 0 = 4 E* R* (E r / (1 - nu^2) for equal spheres)
-  double linear_shear_ratio = 2.0 / 7.0;  ///< kt / kn of the linear law: equal normal and tangential periods for a sphere
+  double density = 910.0;         ///< kg/m^3; first-year sea ice 900-920 (REFERENCE.md)
+  double youngs_modulus = 1.0e9;  ///< Pa; contact (not bond) modulus
+  double poisson_ratio = 0.3;     ///< -
+  double friction = 0.2;          ///< Coulomb coefficient against the same material, -
+  double restitution = 0.3;       ///< normal coefficient of restitution against the same material, -
+  double rolling_friction = 0.0;  ///< rolling resistance coefficient (Ai et al. 2011), -
+  double linear_stiffness =
+      0.0;  ///< N/m, normal spring of the linear law; 0 = 4 E* R* (E r / (1 - nu^2) for equal spheres)
+  double linear_shear_ratio =
+      2.0 / 7.0;  ///< kt / kn of the linear law: equal normal and tangential periods for a sphere
 };
 
 /// Steel for structures: ice-steel friction 0.1-0.15 (REFERENCE.md).
-inline Material steel() {
-  return {"steel", 7850.0, 2.1e11, 0.3, 0.15, 0.5, 0.0, 0.0, 2.0 / 7.0};
-}
+inline Material steel() { return {"steel", 7850.0, 2.1e11, 0.3, 0.15, 0.5, 0.0, 0.0, 2.0 / 7.0}; }
 /// Bohai-type first-year ice for contacts: ice-ice friction 0.05-0.3 (REFERENCE.md).
 inline Material sea_ice() { return {}; }
 
 /// Properties of one ordered material pair, computed on the host, read in kernels.
 template <class T>
 struct PairMaterial {
-  T e_star;        ///< effective modulus E* = 1 / ((1-nu_a^2)/E_a + (1-nu_b^2)/E_b), Pa
-  T g_star;        ///< effective shear modulus G* = 1 / (2(2-nu_a)(1+nu_a)/E_a + ...), Pa
-  T friction;      ///< -
-  T rolling;       ///< rolling resistance coefficient, -
-  T damping;       ///< dimensionless damping c of the law's reduced equation, from restitution
-  T restitution;   ///< -
-  T kn_linear;     ///< N/m: series combination of the materials' linear_stiffness (0: the linear law uses 4 E* R*)
-  T kt_ratio;      ///< kt / kn of the linear law
+  T e_star;       ///< effective modulus E* = 1 / ((1-nu_a^2)/E_a + (1-nu_b^2)/E_b), Pa
+  T g_star;       ///< effective shear modulus G* = 1 / (2(2-nu_a)(1+nu_a)/E_a + ...), Pa
+  T friction;     ///< -
+  T rolling;      ///< rolling resistance coefficient, -
+  T damping;      ///< dimensionless damping c of the law's reduced equation, from restitution
+  T restitution;  ///< -
+  T kn_linear;    ///< N/m: series combination of the materials' linear_stiffness (0: the linear law uses 4 E* R*)
+  T kt_ratio;     ///< kt / kn of the linear law
 };
 
 /// Combination rules (documented in the README): E*, G* exact for two elastic spheres (Hertz,
@@ -65,7 +65,8 @@ inline double effective_shear_modulus(const Material& a, const Material& b) {
 /// above (overrides for friction and restitution in both orders); the law turns restitution
 /// into its damping constant (Law::damping_for_restitution).
 template <class Law, class T>
-std::vector<PairMaterial<T>> pair_table(const std::vector<Material>& materials, const std::vector<PairOverride>& overrides) {
+std::vector<PairMaterial<T>> pair_table(const std::vector<Material>& materials,
+                                        const std::vector<PairOverride>& overrides) {
   const unsigned nm = static_cast<unsigned>(materials.size());
   std::vector<PairMaterial<T>> table(nm * nm);
   for (unsigned a = 0; a < nm; ++a)
@@ -81,9 +82,14 @@ std::vector<PairMaterial<T>> pair_table(const std::vector<Material>& materials, 
       double kn = 0;
       if (ma.linear_stiffness > 0 && mb.linear_stiffness > 0)
         kn = ma.linear_stiffness * mb.linear_stiffness / (ma.linear_stiffness + mb.linear_stiffness);
-      table[a * nm + b] = {T(effective_modulus(ma, mb)), T(effective_shear_modulus(ma, mb)), T(mu),
-                           T(0.5 * (ma.rolling_friction + mb.rolling_friction)), T(Law::damping_for_restitution(e)), T(e),
-                           T(kn), T(0.5 * (ma.linear_shear_ratio + mb.linear_shear_ratio))};
+      table[a * nm + b] = {T(effective_modulus(ma, mb)),
+                           T(effective_shear_modulus(ma, mb)),
+                           T(mu),
+                           T(0.5 * (ma.rolling_friction + mb.rolling_friction)),
+                           T(Law::damping_for_restitution(e)),
+                           T(e),
+                           T(kn),
+                           T(0.5 * (ma.linear_shear_ratio + mb.linear_shear_ratio))};
     }
   return table;
 }

@@ -84,11 +84,12 @@ struct Checkpoint {
     io::ArchiveReader a(path);
     const auto bytes = a.value<std::uint32_t>("scalar_bytes");
     if (bytes != sizeof(T))
-      throw std::runtime_error(path.string() + " holds " + std::to_string(bytes * 8) + "-bit scalars, this simulation uses " +
-                               std::to_string(sizeof(T) * 8));
+      throw std::runtime_error(path.string() + " holds " + std::to_string(bytes * 8) +
+                               "-bit scalars, this simulation uses " + std::to_string(sizeof(T) * 8));
     const auto fp = a.value<std::uint64_t>("fingerprint");
     if (fp != fingerprint(s))
-      throw std::runtime_error(path.string() + " was written by another model (its fingerprint of elements, bonds, walls and "
+      throw std::runtime_error(path.string() +
+                               " was written by another model (its fingerprint of elements, bonds, walls and "
                                "time step differs): build the simulation with the parameters of the run that wrote it");
     const std::int64_t n = s.n_, nb = static_cast<std::int64_t>(s.bonds_.i.size());
     const auto step = a.value<std::uint64_t>("step");
@@ -129,9 +130,11 @@ struct Checkpoint {
       if (pi[q] >= Index(n) || pj[q] >= Index(n) || pbyj[q] >= PairIndex(np))
         bad("pair " + std::to_string(q) + " names an element or pair that does not exist");
     for (std::int64_t q = 0; q < nq; ++q)
-      if (wtri[q] >= s.h_tri_.size()) bad("wall contact " + std::to_string(q) + " names a triangle that does not exist");
+      if (wtri[q] >= s.h_tri_.size())
+        bad("wall contact " + std::to_string(q) + " names a triangle that does not exist");
     for (std::int64_t k = 0; k < n; ++k)
-      if (poff[k] > poff[k + 1] || poffj[k] > poffj[k + 1] || woff[k] > woff[k + 1]) bad("rows out of order at element " + std::to_string(k));
+      if (poff[k] > poff[k + 1] || poffj[k] > poffj[k + 1] || woff[k] > woff[k + 1])
+        bad("rows out of order at element " + std::to_string(k));
     // A flag may change only as release and retire change it: a dormant element may be freed,
     // a free one retired.
     for (std::int64_t k = 0; k < n; ++k) {
@@ -139,7 +142,8 @@ struct Checkpoint {
       const bool same = now == built, freed = (built & dormant) && now == 0,
                  gone = !(built & dormant) && now == retired_flags;
       const bool freed_then_gone = (built & dormant) && now == retired_flags;
-      if (!(same || freed || gone || freed_then_gone)) bad("element " + std::to_string(k) + " has flags no run could give it");
+      if (!(same || freed || gone || freed_then_gone))
+        bad("element " + std::to_string(k) + " has flags no run could give it");
     }
 
     s.step_ = step;
@@ -147,16 +151,37 @@ struct Checkpoint {
     s.time_ = time;
     s.t_build_ = t_build;
     s.settings_.water.current = current;
-    from_host(s.elements_.x, x); from_host(s.elements_.v, v); from_host(s.elements_.w, w); from_host(s.elements_.f, f); from_host(s.elements_.t, t);
-    from_host(s.elements_.f_ext, f_ext); from_host(s.elements_.x_ref, x_ref); from_host(s.moved_, moved); from_host(s.elements_.flags, flags);
-    from_host(s.contacts_.rows.i, pi); from_host(s.contacts_.rows.j, pj); from_host(s.contacts_.rows.offset, poff); from_host(s.contacts_.rows.by_j, pbyj);
-    from_host(s.contacts_.rows.offset_j, poffj); from_host(s.contacts_.history, phist);
-    from_host(s.contacts_.out.force, pf); from_host(s.contacts_.out.torque_i, pti); from_host(s.contacts_.out.energy, pe);
-    from_host(s.bonds_.state, bstate); from_host(s.bonds_.out.force, bf); from_host(s.bonds_.out.torque_i, bti);
-    from_host(s.bonds_.out.energy, be); from_host(s.bonds_.history, bhist);
-    from_host(s.bonds_.break_step, bstep); from_host(s.bonds_.break_point, bpoint);
-    from_host(s.walls_.offset, woff); from_host(s.walls_.triangle, wtri); from_host(s.walls_.history, whist);
-    from_host(s.walls_.force, wf); from_host(s.walls_.moment, wm); from_host(s.walls_.torque, wt);
+    from_host(s.elements_.x, x);
+    from_host(s.elements_.v, v);
+    from_host(s.elements_.w, w);
+    from_host(s.elements_.f, f);
+    from_host(s.elements_.t, t);
+    from_host(s.elements_.f_ext, f_ext);
+    from_host(s.elements_.x_ref, x_ref);
+    from_host(s.moved_, moved);
+    from_host(s.elements_.flags, flags);
+    from_host(s.contacts_.rows.i, pi);
+    from_host(s.contacts_.rows.j, pj);
+    from_host(s.contacts_.rows.offset, poff);
+    from_host(s.contacts_.rows.by_j, pbyj);
+    from_host(s.contacts_.rows.offset_j, poffj);
+    from_host(s.contacts_.history, phist);
+    from_host(s.contacts_.out.force, pf);
+    from_host(s.contacts_.out.torque_i, pti);
+    from_host(s.contacts_.out.energy, pe);
+    from_host(s.bonds_.state, bstate);
+    from_host(s.bonds_.out.force, bf);
+    from_host(s.bonds_.out.torque_i, bti);
+    from_host(s.bonds_.out.energy, be);
+    from_host(s.bonds_.history, bhist);
+    from_host(s.bonds_.break_step, bstep);
+    from_host(s.bonds_.break_point, bpoint);
+    from_host(s.walls_.offset, woff);
+    from_host(s.walls_.triangle, wtri);
+    from_host(s.walls_.history, whist);
+    from_host(s.walls_.force, wf);
+    from_host(s.walls_.moment, wm);
+    from_host(s.walls_.torque, wt);
     s.place_walls();
     Sim::Backend::synchronize();
   }
@@ -178,7 +203,11 @@ struct Checkpoint {
       mix(host.data(), host.size() * sizeof(host[0]));
     };
     auto mix_value = [&](const auto& v) { mix(&v, sizeof v); };
-    auto mix_v3 = [&](const V3& v) { mix_value(v.x); mix_value(v.y); mix_value(v.z); };
+    auto mix_v3 = [&](const V3& v) {
+      mix_value(v.x);
+      mix_value(v.y);
+      mix_value(v.z);
+    };
     mix(&s.n_, sizeof s.n_);
     mix(&s.dt_, sizeof s.dt_);
     // Settings field by field (Water holds a bool: its padding bytes are not data); the current

@@ -24,9 +24,9 @@ struct ElementPass {
   Gather<T> contacts;
   Gather<T> bonds;
   bool has_bonds;
-  const std::uint32_t* bond_break_step;      // step of each bond's break (all ones: intact)
+  const std::uint32_t* bond_break_step;  // step of each bond's break (all ones: intact)
   WallGather<T> walls;
-  const WaterCell<T>* water_cell;            // per element; null when no element has one
+  const WaterCell<T>* water_cell;  // per element; null when no element has one
   Water<T> water;
   math::Vec3<T> gravity;
   T local_damping;
@@ -118,8 +118,8 @@ struct ElementPass {
     e.f[i] = f;
     e.t[i] = t;
     integrators::Motion<T> mo{x, v, w};
-    Integrator::second_half(mo, moving_force(fl, f), fl & fixed_rotation ? math::Vec3<T>{} : t,
-                            e.inv_mass[i], e.inv_inertia[i], dt);
+    Integrator::second_half(mo, moving_force(fl, f), fl & fixed_rotation ? math::Vec3<T>{} : t, e.inv_mass[i],
+                            e.inv_inertia[i], dt);
     e.v[i] = mo.v;
     e.w[i] = mo.w;
   }

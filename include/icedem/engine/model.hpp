@@ -45,7 +45,8 @@ class Model {
   Index add_element(const V3& x, T r, unsigned material, const V3& v = {}, const V3& w = {}) {
     require_building("add_element");
     if (!(r > T(0))) throw std::invalid_argument("element radius must be in (0, inf) m, got " + std::to_string(r));
-    if (material >= materials_.size()) throw std::invalid_argument("element material id " + std::to_string(material) + " is not defined");
+    if (material >= materials_.size())
+      throw std::invalid_argument("element material id " + std::to_string(material) + " is not defined");
     h_x_.push_back(x);
     h_v_.push_back(v);
     h_w_.push_back(w);
@@ -78,7 +79,8 @@ class Model {
   void set_water_cell(Index i, const WaterCell<T>& cell) {
     require_building("set_water_cell");
     if (!(cell.area > T(0)) || !(cell.height > T(0)) || !(cell.below >= T(0) && cell.below <= cell.height))
-      throw std::invalid_argument("water cell of element " + std::to_string(i) + ": area = " + std::to_string(cell.area) +
+      throw std::invalid_argument("water cell of element " + std::to_string(i) +
+                                  ": area = " + std::to_string(cell.area) +
                                   " m^2 must be in (0, inf), height = " + std::to_string(cell.height) +
                                   " m in (0, inf) and below = " + std::to_string(cell.below) + " m in [0, height]");
     if (h_cell_.size() < h_x_.size()) h_cell_.resize(h_x_.size());
@@ -113,7 +115,8 @@ class Model {
   std::size_t bond_neighbours(double tolerance) {
     require_building("bond_neighbours");
     if (!(tolerance >= 0 && tolerance < 1))
-      throw std::invalid_argument("bond tolerance must be in [0, 1) of the smaller radius, got " + std::to_string(tolerance));
+      throw std::invalid_argument("bond tolerance must be in [0, 1) of the smaller radius, got " +
+                                  std::to_string(tolerance));
     const std::size_t before = h_bonds_.size();
     if (h_x_.empty()) return 0;
     // Host cell grid (one-off); the same grid code as the step's broad phase.

@@ -39,8 +39,8 @@ struct DriftPass {
     const unsigned char fl = e.flags[i];
     if (fl & retired) return;
     integrators::Motion<T> m{e.x[i], e.v[i], e.w[i]};
-    Integrator::first_half(m, moving_force(fl, e.f[i]),
-                           fl & fixed_rotation ? math::Vec3<T>{} : e.t[i], e.inv_mass[i], e.inv_inertia[i], dt);
+    Integrator::first_half(m, moving_force(fl, e.f[i]), fl & fixed_rotation ? math::Vec3<T>{} : e.t[i], e.inv_mass[i],
+                           e.inv_inertia[i], dt);
     e.x[i] = m.x;
     e.v[i] = m.v;
     e.w[i] = m.w;

@@ -20,8 +20,8 @@ struct Serial;
 
 /// Compile-time configuration of a simulation; downstream code takes the bundle.
 template <shapes::Shape ShapeT, contact::ContactModel ContactT, bonds::BondModel BondT = bonds::NoBond<double>,
-          integrators::Integrator IntegratorT = integrators::VelocityVerlet, backends::Backend BackendT = backends::Serial,
-          class ScalarT = double>
+          integrators::Integrator IntegratorT = integrators::VelocityVerlet,
+          backends::Backend BackendT = backends::Serial, class ScalarT = double>
 struct Policies {
   using shape = ShapeT;
   using contact = ContactT;
@@ -29,7 +29,8 @@ struct Policies {
   using integrator = IntegratorT;
   using backend = BackendT;
   using scalar = ScalarT;
-  static_assert(std::is_same_v<typename ShapeT::scalar, ScalarT> && std::is_same_v<typename ContactT::scalar, ScalarT> &&
+  static_assert(std::is_same_v<typename ShapeT::scalar, ScalarT> &&
+                    std::is_same_v<typename ContactT::scalar, ScalarT> &&
                     std::is_same_v<typename BondT::scalar, ScalarT>,
                 "shape, contact and bond policies must use the bundle's scalar type");
 };

@@ -16,8 +16,8 @@ inline constexpr Index reduce_chunk = 16;
 
 template <class Value, class Source, class Op>
 struct ChunkReduce {
-  Source source;   // value of item k: source(k)
-  Value* out;      // one partial per chunk
+  Source source;  // value of item k: source(k)
+  Value* out;     // one partial per chunk
   Index n;
   Value identity;
   Op op;
@@ -63,7 +63,9 @@ Value deterministic_reduce(Source source, Index n, Value identity, Op op, Scratc
 
 struct Plus {
   template <class V>
-  ICEDEM_HD V operator()(const V& a, const V& b) const { return a + b; }
+  ICEDEM_HD V operator()(const V& a, const V& b) const {
+    return a + b;
+  }
 };
 
 }  // namespace icedem::detail

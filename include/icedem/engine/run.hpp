@@ -70,7 +70,8 @@ RunOutcome run_until(Sim& sim, double t_end, Probes&... probes) {
     std::size_t k = 0;
     (
         [&](auto& p) {
-          if constexpr (requires { p.start(sim, clock_of(k, out.first_step)); }) p.start(sim, clock_of(k, out.first_step));
+          if constexpr (requires { p.start(sim, clock_of(k, out.first_step)); })
+            p.start(sim, clock_of(k, out.first_step));
           ++k;
         }(probes),
         ...);
@@ -86,7 +87,8 @@ RunOutcome run_until(Sim& sim, double t_end, Probes&... probes) {
     (
         [&](auto& p) {
           if constexpr (requires { p.sample(sim, clock_of(k, s)); })
-            if (!out.stopped && every[k] && s % every[k] == 0 && detail::call_sample(p, sim, clock_of(k, s)) == Verdict::stop)
+            if (!out.stopped && every[k] && s % every[k] == 0 &&
+                detail::call_sample(p, sim, clock_of(k, s)) == Verdict::stop)
               out.stopped = true;
           ++k;
         }(probes),
@@ -97,7 +99,8 @@ RunOutcome run_until(Sim& sim, double t_end, Probes&... probes) {
     std::size_t k = 0;
     (
         [&](auto& p) {
-          if constexpr (requires { p.finish(sim, clock_of(k, out.last_step)); }) p.finish(sim, clock_of(k, out.last_step));
+          if constexpr (requires { p.finish(sim, clock_of(k, out.last_step)); })
+            p.finish(sim, clock_of(k, out.last_step));
           ++k;
         }(probes),
         ...);

@@ -71,19 +71,22 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
   /// velocity the reservoir drove them with, under their forces from the next step on.
   void release(const V3& lo, const V3& hi) {
     require_initialized();
-    launch(n_, detail::ReleaseInBox<T>{.x = detail::raw(elements_.x), .flags = detail::raw(elements_.flags), .lo = lo, .hi = hi});
+    launch(n_, detail::ReleaseInBox<T>{
+                   .x = detail::raw(elements_.x), .flags = detail::raw(elements_.flags), .lo = lo, .hi = hi});
     moved_[0] = 1u;  // new lists at the next step: the freed elements get their wall rows
   }
   /// Retires the live elements whose centres lie outside the box [lo, hi] (m): they stop, leave
   /// the neighbour lists, and their bonds act no more (ice that has left the domain).
   void retire_outside(const V3& lo, const V3& hi) {
     require_initialized();
-    launch(n_, detail::RetireOutside<T>{.e = elements_.view(), .flags = detail::raw(elements_.flags), .lo = lo, .hi = hi});
+    launch(n_,
+           detail::RetireOutside<T>{.e = elements_.view(), .flags = detail::raw(elements_.flags), .lo = lo, .hi = hi});
     moved_[0] = 1u;
   }
   /// Elements that are neither dormant nor retired.
   Index live_count() const {
-    return static_cast<Index>(thrust::count_if(Backend::policy(), elements_.flags.begin(), elements_.flags.end(), detail::Live{}));
+    return static_cast<Index>(
+        thrust::count_if(Backend::policy(), elements_.flags.begin(), elements_.flags.end(), detail::Live{}));
   }
 
   /// Sets the velocity of every element with prescribed translation, m/s: a driven boundary
@@ -95,8 +98,8 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
           h_v_[k] = h_flags_[k] & detail::free_heave ? V3{velocity.x, velocity.y, h_v_[k].z} : velocity;
       return;
     }
-    launch(n_, detail::SetPrescribedVelocity<T>{.v = detail::raw(elements_.v), .flags = detail::raw(elements_.flags),
-                                                .value = velocity});
+    launch(n_, detail::SetPrescribedVelocity<T>{
+                   .v = detail::raw(elements_.v), .flags = detail::raw(elements_.flags), .value = velocity});
   }
   /// Changes the water current, m/s, from the next step on (a current that builds up).
   void set_water_current(const V3& current) { settings_.water.current = current; }
@@ -130,7 +133,9 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
     }
     choose_time_step(mass, inv_inertia);
 
-    elements_.x = h_x_; elements_.v = h_v_; elements_.w = h_w_;
+    elements_.x = h_x_;
+    elements_.v = h_v_;
+    elements_.w = h_w_;
     elements_.f.assign(n_, V3{});
     elements_.t.assign(n_, V3{});
     elements_.f_ext = h_fext_;
@@ -160,8 +165,11 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
   void step() {
     require_initialized();
     const T t_new = T(step_ + 1) * dt_;
-    launch(n_, detail::DriftPass<Integrator, T>{.e = elements_.view(), .dt = dt_, .x_ref = detail::raw(elements_.x_ref),
-                                                .reach2 = rebuild_reach2(t_new), .moved = detail::raw(moved_)});
+    launch(n_, detail::DriftPass<Integrator, T>{.e = elements_.view(),
+                                                .dt = dt_,
+                                                .x_ref = detail::raw(elements_.x_ref),
+                                                .reach2 = rebuild_reach2(t_new),
+                                                .moved = detail::raw(moved_)});
     time_ = t_new;
     place_walls();
     if (needs_rebuild()) rebuild();
@@ -234,8 +242,8 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
   std::vector<BondState> bond_states() const { return detail::to_host(bonds_.state); }
   std::size_t broken_bond_count() const {
     if constexpr (!BondLaw::enabled) return 0;
-    return static_cast<std::size_t>(thrust::count_if(Backend::policy(), bonds_.break_step.begin(), bonds_.break_step.end(),
-                                                     detail::NotIntact{}));
+    return static_cast<std::size_t>(
+        thrust::count_if(Backend::policy(), bonds_.break_step.begin(), bonds_.break_step.end(), detail::NotIntact{}));
   }
   /// Bonds broken at or after step `since`, in bond order. Found and gathered on the backend,
   /// then copied back in one piece per field (a burst of breaks costs no copy per break).
@@ -244,10 +252,9 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
     if constexpr (BondLaw::enabled) {
       const PairIndex nb = static_cast<PairIndex>(bonds_.i.size());
       break_ids_.resize(nb);
-      auto end = thrust::copy_if(Backend::policy(), thrust::counting_iterator<PairIndex>(0),
-                                 thrust::counting_iterator<PairIndex>(nb), break_ids_.begin(),
-                                 detail::BrokenSince{detail::raw(bonds_.break_step),
-                                                     static_cast<std::uint32_t>(since)});
+      auto end = thrust::copy_if(
+          Backend::policy(), thrust::counting_iterator<PairIndex>(0), thrust::counting_iterator<PairIndex>(nb),
+          break_ids_.begin(), detail::BrokenSince{detail::raw(bonds_.break_step), static_cast<std::uint32_t>(since)});
       const auto count = static_cast<std::size_t>(end - break_ids_.begin());
       if (count == 0) return out;
       auto gathered = [&](const auto& field) {
@@ -260,7 +267,8 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
       const auto point = gathered(bonds_.break_point);
       const auto i = gathered(bonds_.i), j = gathered(bonds_.j);
       out.reserve(count);
-      for (std::size_t k = 0; k < count; ++k) out.push_back({step[k], T(step[k]) * dt_, point[k], state[k].mode, i[k], j[k]});
+      for (std::size_t k = 0; k < count; ++k)
+        out.push_back({step[k], T(step[k]) * dt_, point[k], state[k].mode, i[k], j[k]});
     }
     return out;
   }
@@ -268,9 +276,8 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
   /// Load on wall `wall` at the current step: the sum over its contacts in row order.
   WallLoad<T> wall_load(unsigned wall) const {
     const PairIndex nq = static_cast<PairIndex>(walls_.triangle.size());
-    detail::WallLoadOf<T> src{detail::raw(walls_.force), detail::raw(walls_.moment),
-                              detail::raw(walls_.triangle), detail::raw(walls_.wall_of),
-                              wall};
+    detail::WallLoadOf<T> src{detail::raw(walls_.force), detail::raw(walls_.moment), detail::raw(walls_.triangle),
+                              detail::raw(walls_.wall_of), wall};
     return detail::deterministic_reduce<Backend>(src, nq, WallLoad<T>{}, detail::AddWallLoads<T>{}, wall_scratch_);
   }
   const std::string& wall_name(unsigned wall) const { return wall_info_.at(wall).name; }
@@ -283,11 +290,15 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
   }
 
   Energies<T> energies() const {
-    detail::KineticEnergy<T> ke{detail::raw(elements_.v),           detail::raw(elements_.w),
-                                detail::raw(elements_.x),           detail::raw(elements_.mass),
-                                detail::raw(elements_.inv_inertia), detail::raw(elements_.flags),
+    detail::KineticEnergy<T> ke{detail::raw(elements_.v),
+                                detail::raw(elements_.w),
+                                detail::raw(elements_.x),
+                                detail::raw(elements_.mass),
+                                detail::raw(elements_.inv_inertia),
+                                detail::raw(elements_.flags),
                                 settings_.gravity};
-    Energies<T> e = detail::deterministic_reduce<Backend>(ke, n_, Energies<T>{}, detail::AddEnergies<T>{}, energy_scratch_);
+    Energies<T> e =
+        detail::deterministic_reduce<Backend>(ke, n_, Energies<T>{}, detail::AddEnergies<T>{}, energy_scratch_);
     e.contact = detail::deterministic_reduce<Backend>(detail::ReadScalar<T>{detail::raw(contacts_.out.energy)},
                                                       contacts_.rows.size(), T(0), detail::Plus{}, scalar_scratch_);
     if constexpr (BondLaw::enabled) {
@@ -295,10 +306,10 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
       e.contact += detail::deterministic_reduce<Backend>(detail::ReadScalar<T>{detail::raw(bonds_.out.energy)},
                                                          static_cast<PairIndex>(bonds_.i.size()), T(0), detail::Plus{},
                                                          scalar_scratch_);
-      detail::BondEnergy<BondLaw, T> be{detail::raw(elements_.x), detail::raw(bonds_.i),
-                                        detail::raw(bonds_.j), detail::raw(bonds_.state),
-                                        bond_params_};
-      e.bond = detail::deterministic_reduce<Backend>(be, static_cast<Index>(bonds_.i.size()), T(0), detail::Plus{}, scalar_scratch_);
+      detail::BondEnergy<BondLaw, T> be{detail::raw(elements_.x), detail::raw(bonds_.i), detail::raw(bonds_.j),
+                                        detail::raw(bonds_.state), bond_params_};
+      e.bond = detail::deterministic_reduce<Backend>(be, static_cast<Index>(bonds_.i.size()), T(0), detail::Plus{},
+                                                     scalar_scratch_);
     }
     return e;
   }
@@ -307,15 +318,50 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
   std::size_t device_bytes() const {
     std::size_t b = 0;
     auto add = [&](const auto& v) { b += v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
-    add(elements_.x); add(elements_.v); add(elements_.w); add(elements_.f); add(elements_.t); add(elements_.f_ext); add(elements_.x_ref); add(elements_.radius); add(elements_.mass);
-    add(elements_.inv_mass); add(elements_.inv_inertia); add(elements_.material); add(elements_.flags);
-    add(contacts_.rows.i); add(contacts_.rows.j); add(contacts_.rows.offset); add(contacts_.rows.by_j); add(contacts_.rows.offset_j);
-    add(contacts_.history); add(contacts_.out.force); add(contacts_.out.torque_i); add(contacts_.out.energy);
-    add(bonds_.i); add(bonds_.j); add(bonds_.offset); add(bonds_.by_j); add(bonds_.offset_j); add(bonds_.state);
-    add(bonds_.out.force); add(bonds_.out.torque_i); add(bonds_.out.energy); add(bonds_.history);
-    add(bonds_.break_step); add(bonds_.break_point);
-    add(cells_.keys); add(cells_.sorted); add(cells_.begin); add(cells_.end);
-    add(walls_.offset); add(walls_.triangle); add(walls_.history); add(walls_.force); add(walls_.moment); add(walls_.torque);
+    add(elements_.x);
+    add(elements_.v);
+    add(elements_.w);
+    add(elements_.f);
+    add(elements_.t);
+    add(elements_.f_ext);
+    add(elements_.x_ref);
+    add(elements_.radius);
+    add(elements_.mass);
+    add(elements_.inv_mass);
+    add(elements_.inv_inertia);
+    add(elements_.material);
+    add(elements_.flags);
+    add(contacts_.rows.i);
+    add(contacts_.rows.j);
+    add(contacts_.rows.offset);
+    add(contacts_.rows.by_j);
+    add(contacts_.rows.offset_j);
+    add(contacts_.history);
+    add(contacts_.out.force);
+    add(contacts_.out.torque_i);
+    add(contacts_.out.energy);
+    add(bonds_.i);
+    add(bonds_.j);
+    add(bonds_.offset);
+    add(bonds_.by_j);
+    add(bonds_.offset_j);
+    add(bonds_.state);
+    add(bonds_.out.force);
+    add(bonds_.out.torque_i);
+    add(bonds_.out.energy);
+    add(bonds_.history);
+    add(bonds_.break_step);
+    add(bonds_.break_point);
+    add(cells_.keys);
+    add(cells_.sorted);
+    add(cells_.begin);
+    add(cells_.end);
+    add(walls_.offset);
+    add(walls_.triangle);
+    add(walls_.history);
+    add(walls_.force);
+    add(walls_.moment);
+    add(walls_.torque);
     return b;
   }
 
@@ -331,10 +377,10 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
 
  private:
   friend struct detail::Checkpoint;
-  using typename Base::WallHost;
   using Base::built_, Base::materials_, Base::overrides_, Base::bond_params_, Base::h_x_, Base::h_v_, Base::h_w_,
       Base::h_fext_, Base::h_r_, Base::h_mat_, Base::h_flags_, Base::h_cell_, Base::h_bonds_, Base::h_tri_,
       Base::h_tri_wall_, Base::wall_info_, Base::require_building;
+  using typename Base::WallHost;
 
   template <class F>
   static void launch(std::size_t n, const F& f) {
@@ -353,10 +399,17 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
   void choose_time_step(const std::vector<T>& mass, const std::vector<T>& inv_inertia) {
     std::vector<unsigned> wall_materials;
     for (const auto& w : wall_info_) wall_materials.push_back(w.material);
-    const auto crit = detail::critical_step<Law, BondLaw, BondParams, T>(
-        {.materials = materials_, .pair_table = detail::to_host(pair_table_), .element_material = h_mat_,
-         .wall_material = wall_materials, .x = h_x_, .radius = h_r_, .mass = mass, .inv_inertia = inv_inertia,
-         .flags = h_flags_, .bonds = h_bonds_, .bond_params = bond_params_});
+    const auto crit = detail::critical_step<Law, BondLaw, BondParams, T>({.materials = materials_,
+                                                                          .pair_table = detail::to_host(pair_table_),
+                                                                          .element_material = h_mat_,
+                                                                          .wall_material = wall_materials,
+                                                                          .x = h_x_,
+                                                                          .radius = h_r_,
+                                                                          .mass = mass,
+                                                                          .inv_inertia = inv_inertia,
+                                                                          .flags = h_flags_,
+                                                                          .bonds = h_bonds_,
+                                                                          .bond_params = bond_params_});
     dt_critical_ = T(crit.step);
     dt_limit_ = crit.limit;
     dt_ = detail::chosen_step(settings_, dt_critical_, dt_limit_);
@@ -421,7 +474,8 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
     launch(h_tri_.size(), detail::PlaceTriangles<T>{.reference = detail::raw(walls_.reference),
                                                     .wall_of = detail::raw(walls_.wall_of),
                                                     .motion = detail::raw(walls_.motion),
-                                                    .current = detail::raw(walls_.current), .t = time_});
+                                                    .current = detail::raw(walls_.current),
+                                                    .t = time_});
   }
 
   /// Squared displacement from the last rebuild above which an element needs new lists: half
@@ -431,7 +485,8 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
     T wall_travel = 0;
     const T elapsed = t - t_build_;
     for (const auto& w : wall_info_)
-      wall_travel = std::max(wall_travel, (math::norm(w.motion.velocity) + math::norm(w.motion.angular_velocity) * w.reach) * elapsed);
+      wall_travel = std::max(
+          wall_travel, (math::norm(w.motion.velocity) + math::norm(w.motion.angular_velocity) * w.reach) * elapsed);
     const T reach = std::min(settings_.skin / T(2), settings_.skin - wall_travel);
     return reach > T(0) ? reach * reach : T(-1);
   }
@@ -455,16 +510,17 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
     std::swap(contacts_.old_rows, contacts_.rows);
     contacts_.old_history.swap(contacts_.history);
     neighbor::BondRows bonded;
-    if constexpr (BondLaw::enabled)
-      bonded = {detail::raw(bonds_.offset), detail::raw(bonds_.j)};
+    if constexpr (BondLaw::enabled) bonded = {detail::raw(bonds_.offset), detail::raw(bonds_.j)};
     neighbor::build_pairs(cells_, elements_.x, elements_.radius, settings_.skin, contacts_.rows, bonded);
     const PairIndex np = contacts_.rows.size();
     contacts_.history.resize(np);
     if (contacts_.old_rows.offset.size() == contacts_.rows.offset.size()) {
-      launch(n_, neighbor::CarryHistory<History>{
-                     .new_offset = detail::raw(contacts_.rows.offset), .new_partner = detail::raw(contacts_.rows.j),
-                     .new_history = detail::raw(contacts_.history), .old_offset = detail::raw(contacts_.old_rows.offset),
-                     .old_partner = detail::raw(contacts_.old_rows.j), .old_history = detail::raw(contacts_.old_history)});
+      launch(n_, neighbor::CarryHistory<History>{.new_offset = detail::raw(contacts_.rows.offset),
+                                                 .new_partner = detail::raw(contacts_.rows.j),
+                                                 .new_history = detail::raw(contacts_.history),
+                                                 .old_offset = detail::raw(contacts_.old_rows.offset),
+                                                 .old_partner = detail::raw(contacts_.old_rows.j),
+                                                 .old_history = detail::raw(contacts_.old_history)});
     } else {
       thrust::fill(Backend::policy(), contacts_.history.begin(), contacts_.history.end(), History{});
     }
@@ -482,7 +538,8 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
     std::vector<V3> lo(nw), hi(nw);
     for (unsigned k = 0; k < nw; ++k) {
       const auto& w = wall_info_[k];
-      const unsigned last = h_tri_wall_.size() > 0 ? (k + 1 < nw ? wall_info_[k + 1].first : static_cast<unsigned>(h_tri_.size())) : 0;
+      const unsigned last =
+          h_tri_wall_.size() > 0 ? (k + 1 < nw ? wall_info_[k + 1].first : static_cast<unsigned>(h_tri_.size())) : 0;
       T big = std::numeric_limits<T>::max();
       lo[k] = {big, big, big};
       hi[k] = {-big, -big, -big};
@@ -499,23 +556,29 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
     std::swap(walls_.old_triangle, walls_.triangle);
     walls_.old_history.swap(walls_.history);
     walls_.offset.resize(n_ + 1);
-    const detail::WallScan<T> scan{.x = detail::raw(elements_.x), .radius = detail::raw(elements_.radius),
-                                   .flags = detail::raw(elements_.flags), .triangles = detail::raw(walls_.current),
-                                   .wall_begin = detail::raw(walls_.begin), .box_lo = detail::raw(walls_.box_lo),
-                                   .box_hi = detail::raw(walls_.box_hi), .n_walls = nw, .skin = settings_.skin};
+    const detail::WallScan<T> scan{.x = detail::raw(elements_.x),
+                                   .radius = detail::raw(elements_.radius),
+                                   .flags = detail::raw(elements_.flags),
+                                   .triangles = detail::raw(walls_.current),
+                                   .wall_begin = detail::raw(walls_.begin),
+                                   .box_lo = detail::raw(walls_.box_lo),
+                                   .box_hi = detail::raw(walls_.box_hi),
+                                   .n_walls = nw,
+                                   .skin = settings_.skin};
     launch(n_, detail::CountWallCandidates<T>{scan, detail::raw(walls_.offset)});
     walls_.offset[n_] = 0;
     thrust::exclusive_scan(Backend::policy(), walls_.offset.begin(), walls_.offset.end(), walls_.offset.begin());
     const PairIndex nq = walls_.offset[n_];
     walls_.triangle.resize(nq);
-    launch(n_, detail::FillWallCandidates<T>{scan, detail::raw(walls_.offset),
-                                             detail::raw(walls_.triangle)});
+    launch(n_, detail::FillWallCandidates<T>{scan, detail::raw(walls_.offset), detail::raw(walls_.triangle)});
     walls_.history.resize(nq);
     if (walls_.old_offset.size() == walls_.offset.size()) {
-      launch(n_, neighbor::CarryHistory<History>{
-                     .new_offset = detail::raw(walls_.offset), .new_partner = detail::raw(walls_.triangle),
-                     .new_history = detail::raw(walls_.history), .old_offset = detail::raw(walls_.old_offset),
-                     .old_partner = detail::raw(walls_.old_triangle), .old_history = detail::raw(walls_.old_history)});
+      launch(n_, neighbor::CarryHistory<History>{.new_offset = detail::raw(walls_.offset),
+                                                 .new_partner = detail::raw(walls_.triangle),
+                                                 .new_history = detail::raw(walls_.history),
+                                                 .old_offset = detail::raw(walls_.old_offset),
+                                                 .old_partner = detail::raw(walls_.old_triangle),
+                                                 .old_history = detail::raw(walls_.old_history)});
     }
     walls_.force.resize(nq);
     walls_.moment.resize(nq);
@@ -529,18 +592,26 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
   void force_pass(T dt) {
     const auto ev = elements_.view();
     const auto materials = material_table();
-    launch(contacts_.size(), detail::ContactPass<Shape, Law, T>{
-                                 .e = ev, .pairs = contacts_.view(), .materials = materials,
-                                 .out = contacts_.out.view(), .dt = dt, .law = Law{}});
+    launch(contacts_.size(), detail::ContactPass<Shape, Law, T>{.e = ev,
+                                                                .pairs = contacts_.view(),
+                                                                .materials = materials,
+                                                                .out = contacts_.out.view(),
+                                                                .dt = dt,
+                                                                .law = Law{}});
     if constexpr (BondLaw::enabled) {
-      launch(bonds_.size(), detail::BondPass<BondLaw, Shape, Law, T>{
-                                .e = ev, .bonds = bonds_.view(), .params = bond_params_, .materials = materials,
-                                .out = bonds_.out.view(), .step = static_cast<std::uint32_t>(step_ + 1), .dt = dt,
-                                .law = BondLaw{}, .contact_law = Law{}});
+      launch(bonds_.size(), detail::BondPass<BondLaw, Shape, Law, T>{.e = ev,
+                                                                     .bonds = bonds_.view(),
+                                                                     .params = bond_params_,
+                                                                     .materials = materials,
+                                                                     .out = bonds_.out.view(),
+                                                                     .step = static_cast<std::uint32_t>(step_ + 1),
+                                                                     .dt = dt,
+                                                                     .law = BondLaw{},
+                                                                     .contact_law = Law{}});
     }
     if (!wall_info_.empty()) {
-      launch(n_, detail::WallPass<Shape, Law, T>{.e = ev, .walls = walls_.view(), .materials = materials,
-                                                 .time = time_, .dt = dt, .law = Law{}});
+      launch(n_, detail::WallPass<Shape, Law, T>{
+                     .e = ev, .walls = walls_.view(), .materials = materials, .time = time_, .dt = dt, .law = Law{}});
     }
     launch(n_, detail::ElementPass<Integrator, T>{.e = ev,
                                                   .contacts = contacts_.gather(),

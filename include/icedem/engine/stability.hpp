@@ -36,7 +36,8 @@ void host_parallel_ranges(std::size_t n, const F& f) {
   pool.reserve(parts - 1);
   std::size_t started = 1;
   try {
-    for (; started < parts; ++started) pool.emplace_back([&, started] { f(n * started / parts, n * (started + 1) / parts); });
+    for (; started < parts; ++started)
+      pool.emplace_back([&, started] { f(n * started / parts, n * (started + 1) / parts); });
   } catch (const std::system_error&) {
     // No more threads to be had: this thread takes the ranges that found none.
   }
@@ -62,13 +63,15 @@ void host_parallel_ranges(std::size_t n, const F& f) {
 ///
 /// Degrees of freedom with prescribed motion (flags bit 1: translation, bit 2: rotation; bit 4
 /// frees the vertical translation of a prescribed one) are held fixed; bonds between two
-/// dormant elements (bit 8: a driven reservoir, all held) are skipped. Deterministic: the start vector comes from a fixed integer hash.
+/// dormant elements (bit 8: a driven reservoir, all held) are skipped. Deterministic: the start vector comes from a
+/// fixed integer hash.
 template <class BondLaw, class T>
 double bonded_max_eigenvalue(const typename BondLaw::Params& params, const std::vector<math::Vec3<T>>& x,
-                             const std::vector<T>& radius, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& bonds,
+                             const std::vector<T>& radius,
+                             const std::vector<std::pair<std::uint32_t, std::uint32_t>>& bonds,
                              const std::vector<T>& mass, const std::vector<T>& inv_inertia,
-                             const std::vector<unsigned char>& flags, int max_iterations = 400,
-                             double tolerance = 1e-4, int window = 10) {
+                             const std::vector<unsigned char>& flags, int max_iterations = 400, double tolerance = 1e-4,
+                             int window = 10) {
   using V = math::Vec3<double>;
   const std::size_t n = x.size();
   if (bonds.empty() || n == 0) return 0.0;
@@ -134,9 +137,14 @@ double bonded_max_eigenvalue(const typename BondLaw::Params& params, const std::
         }
         const math::Vec3<T> dij = x[j] - x[i];
         typename BondLaw::State st = BondLaw::create(elastic, math::Vec3<T>{}, dij, radius[i], radius[j]);
-        const bonds::BondKinematics<T> kin{vec_cast<T>(u[i] * eps), dij + vec_cast<T>(u[j] * eps),
-                                           vec_cast<T>(u[i]), vec_cast<T>(u[j]), vec_cast<T>(th[i]),
-                                           vec_cast<T>(th[j]), radius[i], radius[j]};
+        const bonds::BondKinematics<T> kin{vec_cast<T>(u[i] * eps),
+                                           dij + vec_cast<T>(u[j] * eps),
+                                           vec_cast<T>(u[i]),
+                                           vec_cast<T>(u[j]),
+                                           vec_cast<T>(th[i]),
+                                           vec_cast<T>(th[j]),
+                                           radius[i],
+                                           radius[j]};
         const bonds::BondLoad<T> load = law.update(elastic, kin, st, T(eps));
         bond_force[b] = vec_cast<double>(load.force) / eps;
         bond_moment[b] = vec_cast<double>(load.moment) / eps;

@@ -50,9 +50,18 @@ struct ElementColumns {
   vec<WaterCell<T>> water_cell;  // empty unless some element is a sheet cell
 
   ElementView<T> view() {
-    return {.x = raw(x), .v = raw(v), .w = raw(w), .f = raw(f), .t = raw(t), .f_ext = raw(f_ext),
-            .radius = raw(radius), .mass = raw(mass), .inv_mass = raw(inv_mass), .inv_inertia = raw(inv_inertia),
-            .material = raw(material), .flags = raw(flags)};
+    return {.x = raw(x),
+            .v = raw(v),
+            .w = raw(w),
+            .f = raw(f),
+            .t = raw(t),
+            .f_ext = raw(f_ext),
+            .radius = raw(radius),
+            .mass = raw(mass),
+            .inv_mass = raw(inv_mass),
+            .inv_inertia = raw(inv_inertia),
+            .material = raw(material),
+            .flags = raw(flags)};
   }
   const WaterCell<T>* cells() { return water_cell.empty() ? nullptr : raw(water_cell); }
 };
@@ -91,7 +100,10 @@ struct ContactColumns {
   PairIndex size() const { return rows.size(); }
   PairView<History> view() { return {.i = raw(rows.i), .j = raw(rows.j), .history = raw(history)}; }
   Gather<T> gather() {
-    return {.rows = {.offset = raw(rows.offset), .by_j = raw(rows.by_j), .offset_j = raw(rows.offset_j), .lower = raw(rows.i)},
+    return {.rows = {.offset = raw(rows.offset),
+                     .by_j = raw(rows.by_j),
+                     .offset_j = raw(rows.offset_j),
+                     .lower = raw(rows.i)},
             .out = out.view()};
   }
 };
@@ -111,8 +123,12 @@ struct BondColumns {
 
   std::size_t size() const { return i.size(); }
   BondView<State, History, T> view() {
-    return {.i = raw(i), .j = raw(j), .state = raw(state), .break_step = raw(break_step),
-            .break_point = raw(break_point), .history = raw(history)};
+    return {.i = raw(i),
+            .j = raw(j),
+            .state = raw(state),
+            .break_step = raw(break_step),
+            .break_point = raw(break_point),
+            .history = raw(history)};
   }
   Gather<T> gather() {
     return {.rows = {.offset = raw(offset), .by_j = raw(by_j), .offset_j = raw(offset_j), .lower = raw(i)},
@@ -130,16 +146,23 @@ struct WallColumns {
   vec<Triangle<T>> reference, current;
   vec<unsigned> wall_of, material, begin;  // begin: triangle range of each wall
   vec<WallMotion<T>> motion;
-  vec<V3> box_lo, box_hi;                   // wall bounding boxes at the last rebuild
-  vec<PairIndex> offset, old_offset;        // rows by element
-  vec<unsigned> triangle, old_triangle;     // candidate triangle of each row
+  vec<V3> box_lo, box_hi;                // wall bounding boxes at the last rebuild
+  vec<PairIndex> offset, old_offset;     // rows by element
+  vec<unsigned> triangle, old_triangle;  // candidate triangle of each row
   vec<History> history, old_history;
-  vec<V3> force, moment, torque;            // on the wall, about its pivot; on the element
+  vec<V3> force, moment, torque;  // on the wall, about its pivot; on the element
 
   WallView<T, History> view() {
-    return {.offset = raw(offset), .triangle = raw(triangle), .history = raw(history), .wall_force = raw(force),
-            .wall_moment = raw(moment), .element_torque = raw(torque), .triangles = raw(current),
-            .wall_of = raw(wall_of), .motion = raw(motion), .wall_material = raw(material)};
+    return {.offset = raw(offset),
+            .triangle = raw(triangle),
+            .history = raw(history),
+            .wall_force = raw(force),
+            .wall_moment = raw(moment),
+            .element_torque = raw(torque),
+            .triangles = raw(current),
+            .wall_of = raw(wall_of),
+            .motion = raw(motion),
+            .wall_material = raw(material)};
   }
   WallGather<T> gather() { return {.offset = raw(offset), .wall_force = raw(force), .element_torque = raw(torque)}; }
 };

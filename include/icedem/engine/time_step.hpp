@@ -64,13 +64,15 @@ CriticalStep critical_step(const TimeStepInputs<BondParams, T>& in) {
       for (bool wall : {false, true}) {
         if (!(wall ? wall_mat[m] : elem_mat[m])) continue;
         const auto& pt = table[in.element_material[k] * n_materials + m];
-        const contact::PairMaterial<double> pm{pt.e_star, pt.g_star, pt.friction, pt.rolling,
+        const contact::PairMaterial<double> pm{pt.e_star,  pt.g_star,      pt.friction,  pt.rolling,
                                                pt.damping, pt.restitution, pt.kn_linear, pt.kt_ratio};
-        const double c = Law::critical_time_step(in.materials[in.element_material[k]], pm, in.radius[k], in.mass[k], wall);
+        const double c =
+            Law::critical_time_step(in.materials[in.element_material[k]], pm, in.radius[k], in.mass[k], wall);
         if (c < crit) {
           crit = c;
-          limit = "contact law of element " + std::to_string(k) + " (material '" + in.materials[in.element_material[k]].name +
-                  "') against " + (wall ? "a wall of '" : "an element of '") + in.materials[m].name + "'";
+          limit = "contact law of element " + std::to_string(k) + " (material '" +
+                  in.materials[in.element_material[k]].name + "') against " +
+                  (wall ? "a wall of '" : "an element of '") + in.materials[m].name + "'";
         }
       }
   if constexpr (BondLaw::enabled) {
@@ -108,8 +110,8 @@ T chosen_step(const Settings<T>& settings, T critical, const std::string& limit)
   if (settings.dt > T(0)) {
     if (settings.dt > critical) {
       std::ostringstream msg;
-      msg << "time step dt = " << settings.dt << " s is above the critical time step " << critical
-          << " s set by the " << limit << "; allowed range (0, " << critical
+      msg << "time step dt = " << settings.dt << " s is above the critical time step " << critical << " s set by the "
+          << limit << "; allowed range (0, " << critical
           << "] s. Use a smaller dt, or dt = 0 for dt_safety x critical.";
       throw std::invalid_argument(msg.str());
     }

@@ -87,14 +87,14 @@ struct Gather {
 /// Element-wall contacts of one element and their load on each wall.
 template <class T, class History>
 struct WallView {
-  const PairIndex* offset;             // rows by element
-  const unsigned* triangle;            // candidate triangle of each row entry
+  const PairIndex* offset;   // rows by element
+  const unsigned* triangle;  // candidate triangle of each row entry
   History* history;
-  math::Vec3<T>* wall_force;           // force on the wall, N (the element feels its opposite)
-  math::Vec3<T>* wall_moment;          // moment on the wall about its pivot, N m
-  math::Vec3<T>* element_torque;       // torque on the element, arm included, N m
-  const Triangle<T>* triangles;        // current placement
-  const unsigned* wall_of;             // wall of each triangle
+  math::Vec3<T>* wall_force;      // force on the wall, N (the element feels its opposite)
+  math::Vec3<T>* wall_moment;     // moment on the wall about its pivot, N m
+  math::Vec3<T>* element_torque;  // torque on the element, arm included, N m
+  const Triangle<T>* triangles;   // current placement
+  const unsigned* wall_of;        // wall of each triangle
   const WallMotion<T>* motion;
   const unsigned* wall_material;
 };
@@ -102,9 +102,9 @@ struct WallView {
 /// The wall rows of each element as ElementPass gathers them.
 template <class T>
 struct WallGather {
-  const PairIndex* offset;             // wall-contact rows by element
-  const math::Vec3<T>* wall_force;     // on the wall: the element feels the opposite
-  const math::Vec3<T>* element_torque; // on the element
+  const PairIndex* offset;              // wall-contact rows by element
+  const math::Vec3<T>* wall_force;      // on the wall: the element feels the opposite
+  const math::Vec3<T>* element_torque;  // on the element
 };
 
 }  // namespace icedem::detail

@@ -110,7 +110,7 @@ template <class T>
 struct WallScan {
   const math::Vec3<T>* x;
   const T* radius;
-  const unsigned char* flags;   // dormant and retired elements touch no wall
+  const unsigned char* flags;  // dormant and retired elements touch no wall
   const Triangle<T>* triangles;
   const unsigned* wall_begin;   // triangle range of each wall
   const math::Vec3<T>* box_lo;  // wall bounding boxes at this rebuild

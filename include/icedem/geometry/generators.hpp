@@ -139,11 +139,11 @@ inline TriangleMesh revolve_profile(const std::vector<ProfilePoint>& profile, in
     mesh.triangles.push_back({a, b, c});
     mesh.triangles.push_back({a, c, d});
   };
-  quad(0, 1, 3, 2);  // z = lo.z, normal +z
-  quad(0, 4, 5, 1);  // y = lo.y, normal +y
-  quad(2, 3, 7, 6);  // y = hi.y, normal -y
-  quad(0, 2, 6, 4);  // x = lo.x, normal +x
-  quad(1, 5, 7, 3);  // x = hi.x, normal -x
+  quad(0, 1, 3, 2);                // z = lo.z, normal +z
+  quad(0, 4, 5, 1);                // y = lo.y, normal +y
+  quad(2, 3, 7, 6);                // y = hi.y, normal -y
+  quad(0, 2, 6, 4);                // x = lo.x, normal +x
+  quad(1, 5, 7, 3);                // x = hi.x, normal -x
   if (with_top) quad(4, 6, 7, 5);  // z = hi.z, normal -z
   return mesh;
 }
@@ -191,15 +191,15 @@ struct PileParams {
 /// compares with. Every dimension below is assumed (a plausible value, not taken from drawings
 /// of that platform); replace them with the real dimensions where known.
 struct IceConeParams {
-  double waterline_diameter = 3.2;                     ///< Cone diameter at waterline_z, m (assumed).
-  double cone_angle = 60.0 * math::pi<double> / 180;   ///< Face slope from horizontal, rad, in (0, pi/2) (assumed).
-  double waterline_z = 0.0;                            ///< Still-water level, m.
-  double cone_bottom_z = -1.5;                         ///< Lower end of the cone face, m, < waterline_z (assumed).
-  double neck_diameter = 2.0;                          ///< Neck above the cone, m, < waterline_diameter (assumed).
-  double pile_diameter = 1.5;                          ///< Pile below the cone, m, <= cone_bottom_diameter() (assumed).
-  double z_bottom = -5.0;                              ///< Bottom cap, m, < cone_bottom_z (assumed).
-  double z_top = 3.0;                                  ///< Top cap, m, > cone_top_z() (assumed).
-  int n_segments = 48;                                 ///< Polygon sides around the axis (dimensionless).
+  double waterline_diameter = 3.2;                    ///< Cone diameter at waterline_z, m (assumed).
+  double cone_angle = 60.0 * math::pi<double> / 180;  ///< Face slope from horizontal, rad, in (0, pi/2) (assumed).
+  double waterline_z = 0.0;                           ///< Still-water level, m.
+  double cone_bottom_z = -1.5;                        ///< Lower end of the cone face, m, < waterline_z (assumed).
+  double neck_diameter = 2.0;                         ///< Neck above the cone, m, < waterline_diameter (assumed).
+  double pile_diameter = 1.5;                         ///< Pile below the cone, m, <= cone_bottom_diameter() (assumed).
+  double z_bottom = -5.0;                             ///< Bottom cap, m, < cone_bottom_z (assumed).
+  double z_top = 3.0;                                 ///< Top cap, m, > cone_top_z() (assumed).
+  int n_segments = 48;                                ///< Polygon sides around the axis (dimensionless).
 
   /// Diameter where the cone face meets its flat underside, m:
   /// D + 2 (waterline_z - cone_bottom_z) / tan(alpha) (4.93 m for the defaults).
@@ -239,9 +239,9 @@ struct IceConeParams {
     return s.str();
   };
   if (!(p.neck_diameter < p.waterline_diameter)) {
-    detail::bad_parameter("IceConeParams.neck_diameter", p.neck_diameter,
-                          "< waterline_diameter = " + num(p.waterline_diameter) +
-                              " m, so that the cone narrows above the waterline");
+    detail::bad_parameter(
+        "IceConeParams.neck_diameter", p.neck_diameter,
+        "< waterline_diameter = " + num(p.waterline_diameter) + " m, so that the cone narrows above the waterline");
   }
   if (!(p.cone_bottom_z < p.waterline_z)) {
     detail::bad_parameter("IceConeParams.cone_bottom_z", p.cone_bottom_z,

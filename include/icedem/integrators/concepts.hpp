@@ -11,7 +11,7 @@ namespace icedem::integrators {
 /// Translational and rotational state of one element that an integrator advances.
 template <class T>
 struct Motion {
-  math::Vec3<T> x, v, w;   ///< position m, velocity m/s, angular velocity rad/s
+  math::Vec3<T> x, v, w;  ///< position m, velocity m/s, angular velocity rad/s
 };
 
 /// first_half(Motion&, force, torque, inv_mass, inv_inertia, dt) before the force pass,

@@ -102,7 +102,8 @@ class ArchiveReader {
     if (!read_raw(&len, sizeof len) || len > 256) fail("a record name (expected " + name + ")");
     std::string got(len, '\0');
     if (!read_raw(got.data(), len)) fail("record " + name);
-    if (got != name) throw std::runtime_error(path_.string() + ": record \"" + got + "\" where \"" + name + "\" was expected");
+    if (got != name)
+      throw std::runtime_error(path_.string() + ": record \"" + got + "\" where \"" + name + "\" was expected");
     if (!read_raw(&size, sizeof size) || !read_raw(&count, sizeof count)) fail("the size of " + name);
     if (size != sizeof(U))
       throw std::runtime_error(path_.string() + ": record \"" + name + "\" has " + std::to_string(size) +

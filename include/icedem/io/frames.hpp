@@ -66,7 +66,8 @@ class FrameWriter {
     index_.add("particles", t, particles);
     if (!lines.empty()) {
       const auto bonds_file = dir_ / (std::string(name) + "_bonds.vtp");
-      write_lines_vtp(bonds_file, x, lines, {DataField::integers("broken", broken), DataField::scalars("tension", tension)});
+      write_lines_vtp(bonds_file, x, lines,
+                      {DataField::integers("broken", broken), DataField::scalars("tension", tension)});
       index_.add("bonds", t, bonds_file);
     }
     for (unsigned w = 0; w < sim.wall_count(); ++w) {

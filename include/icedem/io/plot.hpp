@@ -86,8 +86,8 @@ struct XyPlotSpec {
 
 /// The XyPlotSpec that draws a PlotSpec: one series per y column.
 [[nodiscard]] inline XyPlotSpec to_xy_plot(const PlotSpec& s) {
-  XyPlotSpec xy{{},          s.title,     s.x_label,   s.y_label, s.png,   s.log_x, s.log_y,
-                s.width_px,  s.height_px, s.gnuplot,   s.bands,   s.x_min, s.x_max};
+  XyPlotSpec xy{{},         s.title,     s.x_label, s.y_label, s.png,   s.log_x, s.log_y,
+                s.width_px, s.height_px, s.gnuplot, s.bands,   s.x_min, s.x_max};
   for (std::size_t i = 0; i < s.y.size(); ++i)
     xy.series.push_back({s.csv, s.x, s.y[i], i < s.titles.size() ? s.titles[i] : std::string(), s.style});
   return xy;

@@ -17,43 +17,67 @@ struct Vec3 {
   ICEDEM_HD constexpr const T& operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
 
   ICEDEM_HD constexpr Vec3& operator+=(const Vec3& o) {
-    x += o.x; y += o.y; z += o.z;
+    x += o.x;
+    y += o.y;
+    z += o.z;
     return *this;
   }
   ICEDEM_HD constexpr Vec3& operator-=(const Vec3& o) {
-    x -= o.x; y -= o.y; z -= o.z;
+    x -= o.x;
+    y -= o.y;
+    z -= o.z;
     return *this;
   }
   ICEDEM_HD constexpr Vec3& operator*=(T s) {
-    x *= s; y *= s; z *= s;
+    x *= s;
+    y *= s;
+    z *= s;
     return *this;
   }
   friend constexpr bool operator==(const Vec3&, const Vec3&) = default;
 };
 
 template <class T>
-ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> operator+(Vec3<T> a, const Vec3<T>& b) { return a += b; }
+ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> operator+(Vec3<T> a, const Vec3<T>& b) {
+  return a += b;
+}
 template <class T>
-ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> operator-(Vec3<T> a, const Vec3<T>& b) { return a -= b; }
+ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> operator-(Vec3<T> a, const Vec3<T>& b) {
+  return a -= b;
+}
 template <class T>
-ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> operator-(const Vec3<T>& a) { return {-a.x, -a.y, -a.z}; }
+ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> operator-(const Vec3<T>& a) {
+  return {-a.x, -a.y, -a.z};
+}
 template <class T>
-ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> operator*(Vec3<T> a, T s) { return a *= s; }
+ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> operator*(Vec3<T> a, T s) {
+  return a *= s;
+}
 template <class T>
-ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> operator*(T s, Vec3<T> a) { return a *= s; }
+ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> operator*(T s, Vec3<T> a) {
+  return a *= s;
+}
 template <class T>
-ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> operator/(const Vec3<T>& a, T s) { return {a.x / s, a.y / s, a.z / s}; }
+ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> operator/(const Vec3<T>& a, T s) {
+  return {a.x / s, a.y / s, a.z / s};
+}
 
 template <class T>
-ICEDEM_HD ICEDEM_INLINE constexpr T dot(const Vec3<T>& a, const Vec3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+ICEDEM_HD ICEDEM_INLINE constexpr T dot(const Vec3<T>& a, const Vec3<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 template <class T>
 ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <class T>
-ICEDEM_HD ICEDEM_INLINE constexpr T norm2(const Vec3<T>& a) { return dot(a, a); }
+ICEDEM_HD ICEDEM_INLINE constexpr T norm2(const Vec3<T>& a) {
+  return dot(a, a);
+}
 template <class T>
-ICEDEM_HD ICEDEM_INLINE T norm(const Vec3<T>& a) { return std::sqrt(dot(a, a)); }
+ICEDEM_HD ICEDEM_INLINE T norm(const Vec3<T>& a) {
+  return std::sqrt(dot(a, a));
+}
 
 /// a / |a|, or the zero vector for |a| = 0 (a contact with no tangential motion has no direction).
 template <class T>
@@ -64,7 +88,9 @@ ICEDEM_HD ICEDEM_INLINE Vec3<T> normalized_or_zero(const Vec3<T>& a) {
 
 /// Component of a perpendicular to the unit vector n.
 template <class T>
-ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> tangential(const Vec3<T>& a, const Vec3<T>& n) { return a - dot(a, n) * n; }
+ICEDEM_HD ICEDEM_INLINE constexpr Vec3<T> tangential(const Vec3<T>& a, const Vec3<T>& n) {
+  return a - dot(a, n) * n;
+}
 
 /// Rotates v by the rotation vector phi (axis phi/|phi|, angle |phi| in rad), Rodrigues' formula.
 template <class T>

@@ -32,7 +32,7 @@ struct CellKeys {
   const math::Vec3<T>* x;
   const unsigned char* flags;  // null: every element takes part
   CellGrid<T> grid;
-  CellId past_last;            // the key of no cell: grid.cells()
+  CellId past_last;  // the key of no cell: grid.cells()
   CellId* key;
   Index* value;
   ICEDEM_HD void operator()(Index k) const {
@@ -137,9 +137,9 @@ struct CellIndex {
     const Index n = static_cast<Index>(x.size());
     keys.resize(n);
     sorted.resize(n);
-    Backend::for_each(n, detail::CellKeys<T>{thrust::raw_pointer_cast(x.data()), element_flags, g,
-                                             static_cast<CellId>(g.cells()), thrust::raw_pointer_cast(keys.data()),
-                                             thrust::raw_pointer_cast(sorted.data())});
+    Backend::for_each(
+        n, detail::CellKeys<T>{thrust::raw_pointer_cast(x.data()), element_flags, g, static_cast<CellId>(g.cells()),
+                               thrust::raw_pointer_cast(keys.data()), thrust::raw_pointer_cast(sorted.data())});
     // Stable, so that equal keys keep index order on every backend (determinism).
     thrust::stable_sort_by_key(Backend::policy(), keys.begin(), keys.end(), sorted.begin());
     const std::size_t nc = g.cells();
@@ -170,10 +170,10 @@ template <class Backend>
 struct PairRows {
   template <class U>
   using vec = typename Backend::template vector<U>;
-  vec<Index> i, j;             ///< pair ends, i < j
-  vec<PairIndex> offset;       ///< rows by i: pairs offset[i] .. offset[i+1]
-  vec<PairIndex> by_j;         ///< pair indices sorted by j
-  vec<PairIndex> offset_j;     ///< rows by j into by_j
+  vec<Index> i, j;          ///< pair ends, i < j
+  vec<PairIndex> offset;    ///< rows by i: pairs offset[i] .. offset[i+1]
+  vec<PairIndex> by_j;      ///< pair indices sorted by j
+  vec<PairIndex> offset_j;  ///< rows by j into by_j
   PairIndex size() const { return static_cast<PairIndex>(i.size()); }
 
   /// Builds the rows by j from i, j; n elements.
@@ -202,8 +202,9 @@ void build_pairs(const CellIndex<Backend, T>& cells, const typename Backend::tem
   const PairIndex total = rows.offset[n];
   rows.i.resize(total);
   rows.j.resize(total);
-  Backend::for_each(n, detail::FillPairs<T>{scan, thrust::raw_pointer_cast(rows.offset.data()),
-                                            thrust::raw_pointer_cast(rows.i.data()), thrust::raw_pointer_cast(rows.j.data())});
+  Backend::for_each(
+      n, detail::FillPairs<T>{scan, thrust::raw_pointer_cast(rows.offset.data()),
+                              thrust::raw_pointer_cast(rows.i.data()), thrust::raw_pointer_cast(rows.j.data())});
   rows.index_by_j(n);
 }
 

@@ -55,16 +55,18 @@ template <class Params, class RunControl>
 void check_resume_params(const Params& p, const std::filesystem::path& cfg, RunControl run_control,
                          const std::string& allowed) {
   if (!std::filesystem::exists(cfg))
-    throw io::ParameterError("resume = 1: " + cfg.string() + " is missing (the run that wrote the checkpoint records its parameters there)");
+    throw io::ParameterError("resume = 1: " + cfg.string() +
+                             " is missing (the run that wrote the checkpoint records its parameters there)");
   Params old{}, now = p;
   io::parse_args(old, {"--config=" + cfg.string()});
   const auto a = io::detail::collect(old), b = io::detail::collect(now);
   std::string diff;
   for (std::size_t k = 0; k < a.size(); ++k)
-    if (!run_control(a[k].key) && a[k].get() != b[k].get()) diff += " " + a[k].key + " (" + a[k].get() + " -> " + b[k].get() + ")";
+    if (!run_control(a[k].key) && a[k].get() != b[k].get())
+      diff += " " + a[k].key + " (" + a[k].get() + " -> " + b[k].get() + ")";
   if (!diff.empty())
-    throw io::ParameterError("resume = 1 with other parameters than the run that wrote the checkpoint:" + diff + "; only " +
-                             allowed + " may change");
+    throw io::ParameterError("resume = 1 with other parameters than the run that wrote the checkpoint:" + diff +
+                             "; only " + allowed + " may change");
 }
 
 }  // namespace icedem::probes

@@ -31,16 +31,16 @@ namespace icedem::scenarios {
 ///  - sigma_f is set by the tensile strength and sigma_c mostly by the shear strength, so the
 ///    ratio sigma_c / sigma_f is an increasing function of q.
 /// Each iteration runs one compression and one bending test, then updates E_b by the ratio
-/// target E / measured E (raised to 1 / the secant exponent d log E / d log E_b), q by a secant step on log(sigma_c / sigma_f) against log q (first
-/// step: slope 1), and the strength level by the ratio target sigma_f / measured sigma_f. It
-/// stops when all three are within the tolerance of their targets; the values printed are
-/// those of the last run, made with the parameters printed.
+/// target E / measured E (raised to 1 / the secant exponent d log E / d log E_b), q by a secant step on log(sigma_c /
+/// sigma_f) against log q (first step: slope 1), and the strength level by the ratio target sigma_f / measured sigma_f.
+/// It stops when all three are within the tolerance of their targets; the values printed are those of the last run,
+/// made with the parameters printed.
 struct Calibration {
   struct Params {
-    double youngs_modulus = 1e9;           ///< target E, Pa (Bohai-type ice, issue 3)
-    double compressive_strength = 2e6;     ///< target sigma_c, Pa
-    double flexural_strength = 0.6e6;      ///< target sigma_f, Pa
-    double d_over_l = 0.2;                 ///< relative particle size D/L of both tests
+    double youngs_modulus = 1e9;        ///< target E, Pa (Bohai-type ice, issue 3)
+    double compressive_strength = 2e6;  ///< target sigma_c, Pa
+    double flexural_strength = 0.6e6;   ///< target sigma_f, Pa
+    double d_over_l = 0.2;              ///< relative particle size D/L of both tests
     /// Which E is matched: "bending" (beam deflection, nominal b x h: the flexural stiffness a
     /// sheet of the same packing and nominal thickness has, which is what the cone's design
     /// codes use), "compression" (platen strain: includes the Hertzian platen contacts, up to
@@ -52,13 +52,13 @@ struct Calibration {
     /// weakest section: tests/physics/test_plate.cpp, docs/ice-laboratory.md), so the sheets are
     /// calibrated on it.
     std::string strength_from = "peak";
-    double side = 0.07, height = 0.175;    ///< compression prism a, H, m
+    double side = 0.07, height = 0.175;                  ///< compression prism a, H, m
     double width = 0.0375, depth = 0.0375, span = 0.25;  ///< bending beam b, h, L0, m
     PackingParams packing{};
-    BondedIceParams ice{};                 ///< starting point; bond_modulus and strengths are calibrated
-    double strain_rate = 0.25;             ///< compression, 1/s (half the lab default: failure strains are lower)
-    double loader_speed = 0.0125;          ///< bending, m/s (likewise)
-    double tolerance = 0.05;               ///< relative, on each of E, sigma_c, sigma_f
+    BondedIceParams ice{};         ///< starting point; bond_modulus and strengths are calibrated
+    double strain_rate = 0.25;     ///< compression, 1/s (half the lab default: failure strains are lower)
+    double loader_speed = 0.0125;  ///< bending, m/s (likewise)
+    double tolerance = 0.05;       ///< relative, on each of E, sigma_c, sigma_f
     int max_iterations = 8;
     std::string output_dir = "out/calibration";
 
@@ -89,13 +89,13 @@ struct Calibration {
 
   /// One iteration: the micro-parameters used and the macro properties they gave.
   struct Step {
-    double bond_modulus = 0, tensile_strength = 0, shear_strength = 0;  ///< Pa
+    double bond_modulus = 0, tensile_strength = 0, shear_strength = 0;           ///< Pa
     double youngs_modulus = 0, compressive_strength = 0, flexural_strength = 0;  ///< Pa
-    double run_time = 0;  ///< s
+    double run_time = 0;                                                         ///< s
   };
 
   struct Result {
-    BondedIceParams ice;     ///< the calibrated micro-parameters (those of the last step)
+    BondedIceParams ice;  ///< the calibrated micro-parameters (those of the last step)
     std::vector<Step> steps;
     bool converged = false;
     double wall_s = 0;
@@ -201,8 +201,8 @@ struct Calibration {
     const fs::path dir = p.output_dir;
     fs::create_directories(dir);
     {
-      io::CsvWriter csv(dir / "iterations.csv", {"step", "bond_modulus", "tensile_strength", "shear_strength",
-                                                 "E", "sigma_c", "sigma_f", "run_time_s"});
+      io::CsvWriter csv(dir / "iterations.csv", {"step", "bond_modulus", "tensile_strength", "shear_strength", "E",
+                                                 "sigma_c", "sigma_f", "run_time_s"});
       for (std::size_t k = 0; k < out.steps.size(); ++k) {
         const auto& s = out.steps[k];
         csv.row({double(k + 1), s.bond_modulus, s.tensile_strength, s.shear_strength, s.youngs_modulus,
@@ -236,10 +236,10 @@ struct Calibration {
                   "%.3g, radius_multiplier %.3g)\n"
                   "achieved: E = %.4g Pa (%+.2f %%), sigma_c = %.4g Pa (%+.2f %%), sigma_f = %.4g Pa (%+.2f %%)\n"
                   "written: %s/calibrated.cfg, %s/iterations.csv\n",
-                  r.converged ? "converged" : "NOT converged", r.steps.size(), r.wall_s, p.d_over_l,
-                  r.ice.bond_modulus, r.ice.tensile_strength, r.ice.shear_strength, r.ice.stiffness_ratio,
-                  r.ice.radius_multiplier, s.youngs_modulus, 100 * e[0], s.compressive_strength, 100 * e[1],
-                  s.flexural_strength, 100 * e[2], p.output_dir.c_str(), p.output_dir.c_str());
+                  r.converged ? "converged" : "NOT converged", r.steps.size(), r.wall_s, p.d_over_l, r.ice.bond_modulus,
+                  r.ice.tensile_strength, r.ice.shear_strength, r.ice.stiffness_ratio, r.ice.radius_multiplier,
+                  s.youngs_modulus, 100 * e[0], s.compressive_strength, 100 * e[1], s.flexural_strength, 100 * e[2],
+                  p.output_dir.c_str(), p.output_dir.c_str());
     os << buf;
     return r.converged ? 0 : 1;
   }

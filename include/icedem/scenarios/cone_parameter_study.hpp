@@ -60,10 +60,10 @@ struct ConeParameterStudy {
     /// 4 layers, radius 0.029 m) 0.8 m leaves 0.3 m of the default 1.2 m sheet between the cone
     /// face and the driven rear rows.
     double travel = 0.8;
-    double sheet_length_lc = 0.0;  ///< sheet length / Lc of each thickness, -; 0 = cone.sheet_length
-    double sheet_width_lc = 0.0;   ///< sheet width / Lc of each thickness, -; 0 = cone.sheet_width
+    double sheet_length_lc = 0.0;                 ///< sheet length / Lc of each thickness, -; 0 = cone.sheet_length
+    double sheet_width_lc = 0.0;                  ///< sheet width / Lc of each thickness, -; 0 = cone.sheet_width
     LevelIceCone::Params cone = cone_defaults();  ///< every other ice, cone, water and run parameter
-    std::string output_dir = "out/cone_study";  ///< study table, design curves, plots, one folder per run
+    std::string output_dir = "out/cone_study";    ///< study table, design curves, plots, one folder per run
     std::string from_tables;  ///< no runs: merge these study.csv files (comma separated), redo curves and plots
 
     template <class V>
@@ -71,14 +71,16 @@ struct ConeParameterStudy {
       v("thicknesses", thicknesses, "m", "ice thicknesses h, comma separated, each in (0, 10] m");
       v("speeds", speeds, "m/s", "drift speeds v, comma separated, each in (0, 10] m/s");
       v("layers", layers, "-", io::range(3, 50), "HCP layers through every thickness (sets the sphere radius)");
-      v("travel", travel, "m", io::above(0.0), "ice drift after first contact; t_end = (cone.gap + travel) / v + cone.ramp_time / 2");
+      v("travel", travel, "m", io::above(0.0),
+        "ice drift after first contact; t_end = (cone.gap + travel) / v + cone.ramp_time / 2");
       v("sheet_length_lc", sheet_length_lc, "-", io::at_least(0.0),
         "sheet length in characteristic lengths Lc of each h (0 = cone.sheet_length)");
       v("sheet_width_lc", sheet_width_lc, "-", io::at_least(0.0),
         "sheet width in characteristic lengths Lc of each h (0 = cone.sheet_width)");
       v.group("cone", cone);
       v("output_dir", output_dir, "", "output folder (one subfolder h<h>_v<v> per run)");
-      v("from_tables", from_tables, "", "no runs: merge these study.csv files (comma separated), redo curves and plots");
+      v("from_tables", from_tables, "",
+        "no runs: merge these study.csv files (comma separated), redo curves and plots");
     }
   };
 
@@ -204,7 +206,7 @@ struct ConeParameterStudy {
         try {
           io::validate(q);
           LevelIceCone::check(q);
-          (void)LevelIceCone::design_loads(q);  // the design codes' own range checks
+          (void)LevelIceCone::design_loads(q);      // the design codes' own range checks
         } catch (const std::invalid_argument& e) {  // io::ParameterError and the design codes' range errors
           throw io::ParameterError("case h = " + num(h) + " m, v = " + num(v) + " m/s (radius " + short_num(q.radius) +
                                    " m, sheet " + short_num(q.sheet_length) + " m x " + short_num(q.sheet_width) +
@@ -301,9 +303,9 @@ struct ConeParameterStudy {
          << val(s.steady_from) << ',' << val(s.fx.mean) << ',' << val(s.fx.std_dev) << ',' << val(s.fx.max) << ','
          << val(s.fx.peak_mean) << ',' << (r.ran ? std::to_string(s.fx.peak_count) : "nan") << ','
          << val(s.dominant_frequency) << ',' << val(s.breaking_length / r.thickness) << ',' << val(s.iso) << ','
-         << val(s.ralston) << ',' << val(s.fx.mean / s.iso) << ',' << (r.ran ? std::to_string(s.broken) : "nan")
-         << ',' << (r.ran ? std::to_string(s.tensile_breaks) : "nan") << ','
-         << val(s.break_distance_median / r.thickness) << ',' << val(s.wall_s) << ',' << backend << ',' << note << '\n';
+         << val(s.ralston) << ',' << val(s.fx.mean / s.iso) << ',' << (r.ran ? std::to_string(s.broken) : "nan") << ','
+         << (r.ran ? std::to_string(s.tensile_breaks) : "nan") << ',' << val(s.break_distance_median / r.thickness)
+         << ',' << val(s.wall_s) << ',' << backend << ',' << note << '\n';
     }
   }
 
@@ -320,7 +322,8 @@ struct ConeParameterStudy {
         try {
           return std::stod(c[it->second]);
         } catch (const std::exception&) {
-          throw std::runtime_error(file.string() + ": \"" + c[it->second] + "\" in column " + name + " is not a number");
+          throw std::runtime_error(file.string() + ": \"" + c[it->second] + "\" in column " + name +
+                                   " is not a number");
         }
       };
       Row r;
@@ -469,7 +472,8 @@ struct ConeParameterStudy {
       os << buf;
     }
     os << "(mean, max and mean of peaks of -Fx over each run's steady window; ISO 19906 and Ralston with sigma_f = "
-       << p.cone.flexural_strength << " Pa, E = " << p.cone.youngs_modulus << " Pa; L_b = v / f_dominant; L_t = median distance of the tensile breaks from the waterline circle)\n";
+       << p.cone.flexural_strength << " Pa, E = " << p.cone.youngs_modulus
+       << " Pa; L_b = v / f_dominant; L_t = median distance of the tensile breaks from the waterline circle)\n";
     return all_good ? 0 : 1;
   }
 };

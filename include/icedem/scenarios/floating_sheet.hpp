@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "icedem/core/types.hpp"
-#include "icedem/water/water.hpp"
 #include "icedem/scenarios/specimen.hpp"
+#include "icedem/water/water.hpp"
 
 namespace icedem::scenarios {
 
@@ -25,13 +25,13 @@ namespace icedem::scenarios {
 ///   is 2r + (n - 1) 2r sqrt(2/3) thick, the largest that fits h): the laboratory measures E and
 ///   sigma_f of its beams on the same nominal section.
 struct FloatingSheet {
-  Specimen packing;                        ///< centres (m, at the draft) and radii (m)
-  std::vector<WaterCell<double>> cells;    ///< per element
-  double element_density = 0;              ///< kg/m^3
-  double bottom = 0;                       ///< z of the sheet's bottom face at its draft, m
-  double thickness = 0;                    ///< h, m
-  double plan_area = 0;                    ///< L W, m^2
-  double draft = 0;                        ///< (rho_i / rho_w) h, m
+  Specimen packing;                      ///< centres (m, at the draft) and radii (m)
+  std::vector<WaterCell<double>> cells;  ///< per element
+  double element_density = 0;            ///< kg/m^3
+  double bottom = 0;                     ///< z of the sheet's bottom face at its draft, m
+  double thickness = 0;                  ///< h, m
+  double plan_area = 0;                  ///< L W, m^2
+  double draft = 0;                      ///< (rho_i / rho_w) h, m
 };
 
 /// Builds the sheet (see FloatingSheet) with the free surface at `level`; D = 2 radius is the
@@ -75,15 +75,14 @@ template <class Sim>
 Index add_floating_sheet(Sim& sim, const FloatingSheet& s, unsigned material, const math::Vec3<double>& v0 = {}) {
   using T = typename Sim::T;
   if (std::abs(sim.materials().at(material).density - s.element_density) > 1e-9 * s.element_density)
-    throw std::invalid_argument("add_floating_sheet: the material's density " +
-                                std::to_string(sim.materials()[material].density) +
-                                " kg/m^3 is not the sheet's element density " + std::to_string(s.element_density) +
-                                " kg/m^3");
+    throw std::invalid_argument(
+        "add_floating_sheet: the material's density " + std::to_string(sim.materials()[material].density) +
+        " kg/m^3 is not the sheet's element density " + std::to_string(s.element_density) + " kg/m^3");
   Index first = 0;
   for (std::size_t k = 0; k < s.packing.size(); ++k) {
     const auto& x = s.packing.x[k];
-    const Index id = sim.add_element({T(x.x), T(x.y), T(x.z)}, T(s.packing.radius[k]), material,
-                                     {T(v0.x), T(v0.y), T(v0.z)});
+    const Index id =
+        sim.add_element({T(x.x), T(x.y), T(x.z)}, T(s.packing.radius[k]), material, {T(v0.x), T(v0.y), T(v0.z)});
     sim.set_water_cell(id, {T(s.cells[k].area), T(s.cells[k].below), T(s.cells[k].height)});
     if (k == 0) first = id;
   }

@@ -37,23 +37,23 @@ namespace icedem::scenarios {
 ///   which the two match at beta = 1 / L_a.
 struct FloatingStrip {
   struct Params {
-    double length = 2.0;          ///< L, m
-    double width = 0.1;           ///< b, m
-    double thickness = 0.06;      ///< h, m
-    double radius = 0.01;         ///< mean sphere radius, m
+    double length = 2.0;      ///< L, m
+    double width = 0.1;       ///< b, m
+    double thickness = 0.06;  ///< h, m
+    double radius = 0.01;     ///< mean sphere radius, m
     PackingParams packing = sheet_packing();
-    BondedIceParams ice{};        ///< density, bonds, contact after a break
-    double water_density = 1025;  ///< kg/m^3
-    double added_mass_length = 0; ///< L_a, m (0: no added mass)
-    std::string mode = "static";  ///< static, failure or vibration
+    BondedIceParams ice{};           ///< density, bonds, contact after a break
+    double water_density = 1025;     ///< kg/m^3
+    double added_mass_length = 0;    ///< L_a, m (0: no added mass)
+    std::string mode = "static";     ///< static, failure or vibration
     std::string load_at = "centre";  ///< static: centre or end
-    double load = 1.0;            ///< static: P, N
-    double load_rate = 10.0;      ///< failure: dP/dt, N/s
-    double amplitude = 1e-4;      ///< vibration: peak deflection of the mode, m
-    double relax_time = 3.0;      ///< static: time to settle, s; failure and vibration: the longest run, s
-    double youngs_modulus = 1e7;  ///< E of the packing from the laboratory (bending), Pa
+    double load = 1.0;               ///< static: P, N
+    double load_rate = 10.0;         ///< failure: dP/dt, N/s
+    double amplitude = 1e-4;         ///< vibration: peak deflection of the mode, m
+    double relax_time = 3.0;         ///< static: time to settle, s; failure and vibration: the longest run, s
+    double youngs_modulus = 1e7;     ///< E of the packing from the laboratory (bending), Pa
     double flexural_strength = 1e5;  ///< sigma_f of the packing from the laboratory, Pa
-    double dt_safety = 0.4;       ///< fraction of the critical step, -
+    double dt_safety = 0.4;          ///< fraction of the critical step, -
 
     static PackingParams sheet_packing() {
       PackingParams q;
@@ -123,7 +123,8 @@ struct FloatingStrip {
   /// [0, L] from one end (Blevins, Formulas for Natural Frequency and Mode Shape, table 8-1).
   static constexpr double beta_l = 4.730040745;
   static double mode_shape(double s, double L) {
-    const double b = beta_l / L, sigma = (std::cosh(beta_l) - std::cos(beta_l)) / (std::sinh(beta_l) - std::sin(beta_l));
+    const double b = beta_l / L,
+                 sigma = (std::cosh(beta_l) - std::cos(beta_l)) / (std::sinh(beta_l) - std::sin(beta_l));
     return std::cosh(b * s) + std::cos(b * s) - sigma * (std::sinh(b * s) + std::sin(b * s));
   }
 
@@ -169,7 +170,8 @@ struct FloatingStrip {
     }
     for (std::size_t k = 0; k < sheet.packing.size(); ++k) {
       const auto& x = sheet.packing.x[k];
-      const Index i = sim.add_element({T(x.x), T(x.y), T(x.z)}, T(sheet.packing.radius[k]), m, {T(v0[k].x), T(v0[k].y), T(v0[k].z)});
+      const Index i = sim.add_element({T(x.x), T(x.y), T(x.z)}, T(sheet.packing.radius[k]), m,
+                                      {T(v0[k].x), T(v0[k].y), T(v0[k].z)});
       sim.set_water_cell(i, {T(sheet.cells[k].area), T(sheet.cells[k].below), T(sheet.cells[k].height)});
     }
     sim.set_bond_params({.modulus = T(p.ice.bond_modulus),
@@ -193,26 +195,27 @@ struct FloatingStrip {
   /// w^2 = (D k^5 / rho_w + g k) / (1 + rho_i h k / rho_w), with the strip's D = E h^3 / 12, m/s.
   static double squire_phase_speed(const Params& p, double k) {
     const double d = p.youngs_modulus * p.thickness * p.thickness * p.thickness / 12;
-    const double w2 = (d * std::pow(k, 5) / p.water_density + 9.81 * k) / (1 + p.ice.density * p.thickness * k / p.water_density);
+    const double w2 =
+        (d * std::pow(k, 5) / p.water_density + 9.81 * k) / (1 + p.ice.density * p.thickness * k / p.water_density);
     return std::sqrt(w2) / k;
   }
 
   struct Result {
-    std::vector<double> x, w;          ///< deflection profile (static): bin centres (m) and w (m, downward +)
-    double w_load = 0;                 ///< deflection under the load (static), m
-    double w_load_reference = 0;       ///< Hetenyi's, m
-    double zero_crossing = 0;          ///< distance of the first zero of w from the load (static), m
+    std::vector<double> x, w;     ///< deflection profile (static): bin centres (m) and w (m, downward +)
+    double w_load = 0;            ///< deflection under the load (static), m
+    double w_load_reference = 0;  ///< Hetenyi's, m
+    double zero_crossing = 0;     ///< distance of the first zero of w from the load (static), m
     double zero_crossing_reference = 0;
-    double failure_load = 0;           ///< failure: P at the first tensile break, N
+    double failure_load = 0;  ///< failure: P at the first tensile break, N
     double failure_load_reference = 0;
-    double failure_distance = 0;       ///< failure: distance of the first tensile break from the end, m
+    double failure_distance = 0;  ///< failure: distance of the first tensile break from the end, m
     double failure_distance_reference = 0;
-    double capacity = 0;               ///< failure: load at which the end ran away from its elastic deflection, N
-    double frequency = 0;              ///< vibration: measured, rad/s
-    double frequency_reference = 0;    ///< rad/s
-    double phase_speed = 0;            ///< vibration: w / beta, m/s
-    double phase_speed_squire = 0;     ///< m/s
-    double lambda = 0;                 ///< 1/m
+    double capacity = 0;             ///< failure: load at which the end ran away from its elastic deflection, N
+    double frequency = 0;            ///< vibration: measured, rad/s
+    double frequency_reference = 0;  ///< rad/s
+    double phase_speed = 0;          ///< vibration: w / beta, m/s
+    double phase_speed_squire = 0;   ///< m/s
+    double lambda = 0;               ///< 1/m
     std::size_t elements = 0, bonds = 0;
   };
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "icedem/water/water.hpp"
 #include "icedem/math/vec3.hpp"
+#include "icedem/water/water.hpp"
 
 namespace icedem::scenarios {
 
@@ -61,8 +61,8 @@ inline int hcp_layers(double thickness, double radius) {
 /// Vertical shift that puts a rigid packing of equal spheres at its buoyant draft: the
 /// submerged cap volumes add up to (rho_ice / rho_water) of the spheres' volume. Bisection on
 /// the shift; the packing floats level because buoyancy and weight act on the same spheres.
-inline double floating_shift(const std::vector<math::Vec3<double>>& x, double radius, double rho_ice,
-                             double rho_water, double level) {
+inline double floating_shift(const std::vector<math::Vec3<double>>& x, double radius, double rho_ice, double rho_water,
+                             double level) {
   if (!(rho_ice < rho_water))
     throw std::invalid_argument("ice density " + std::to_string(rho_ice) + " kg/m^3 must be below the water density " +
                                 std::to_string(rho_water) + " kg/m^3 for the sheet to float");
@@ -71,7 +71,8 @@ inline double floating_shift(const std::vector<math::Vec3<double>>& x, double ra
     zmin = std::min(zmin, p.z);
     zmax = std::max(zmax, p.z);
   }
-  const double target = rho_ice / rho_water * x.size() * (4.0 / 3.0) * 3.14159265358979323846 * radius * radius * radius;
+  const double target =
+      rho_ice / rho_water * x.size() * (4.0 / 3.0) * 3.14159265358979323846 * radius * radius * radius;
   auto submerged = [&](double shift) {
     double v = 0;
     for (const auto& p : x) v += submerged_volume(p.z + shift, radius, level);

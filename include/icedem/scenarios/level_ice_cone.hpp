@@ -52,11 +52,11 @@ struct LevelIceCone {
   /// minutes on 2 CPU cores. Full-scale JZ20-2-like values: bench/cases/cone_jz20_fullscale.cfg.
   struct Params {
     // ice sheet
-    double thickness = 0.15;          ///< m
-    double sheet_length = 1.2;        ///< length of the domain's ice along the drift at the start, m
-    double sheet_width = 1.0;         ///< m
-    double radius = 0.02;             ///< mean sphere radius, m (D/h = 0.267: 4 HCP layers' worth)
-    double ice_density = 910.0;       ///< kg/m^3 (the sheet's mass per area is rho_i h)
+    double thickness = 0.15;     ///< m
+    double sheet_length = 1.2;   ///< length of the domain's ice along the drift at the start, m
+    double sheet_width = 1.0;    ///< m
+    double radius = 0.02;        ///< mean sphere radius, m (D/h = 0.267: 4 HCP layers' worth)
+    double ice_density = 910.0;  ///< kg/m^3 (the sheet's mass per area is rho_i h)
     /// Random dense packing (isotropic: no lattice rows to cleave along), bonds across gaps up to
     /// 0.7 of the smaller radius; tests/physics/test_isotropic_ice.cpp.
     PackingParams packing = sheet_packing();
@@ -65,9 +65,9 @@ struct LevelIceCone {
     //   ice_calibration youngs_modulus=83.3e6 compressive_strength=166.7e3 flexural_strength=50e3 d_over_l=0.26667
     //     strength_from=first_crack packing.packing=random packing.bond_tolerance=0.7 packing.max_sweeps=200
     // (Froude-scaled Bohai ice: E/sigma_f = 1667, sigma_c/sigma_f = 3.33; docs/ice-laboratory.md).
-    double bond_modulus = 127.20e6;   ///< parallel-bond modulus E_b, Pa
-    double stiffness_ratio = 2.5;     ///< kn / ks
-    double radius_multiplier = 1.0;   ///< bond radius / sphere radius
+    double bond_modulus = 127.20e6;     ///< parallel-bond modulus E_b, Pa
+    double stiffness_ratio = 2.5;       ///< kn / ks
+    double radius_multiplier = 1.0;     ///< bond radius / sphere radius
     double tensile_strength = 77.51e3;  ///< bond tensile strength, Pa
     double shear_strength = 163.2e3;    ///< bond shear strength, Pa
     /// Bond dashpots, critical damping ratios of a bonded pair's modes (bonds/parallel_bond.hpp).
@@ -82,15 +82,15 @@ struct LevelIceCone {
     double damping_shear = 0.05;
     double damping_twist = 0.05;
     double damping_bending = 0.05;
-    double ice_friction = 0.1;        ///< ice-ice, -
-    double ice_restitution = 0.3;     ///< -
-    double drift_speed = 0.5;         ///< m/s
-    double gap = 0.005;               ///< sheet front to cone face at the sheet bottom, m
+    double ice_friction = 0.1;     ///< ice-ice, -
+    double ice_restitution = 0.3;  ///< -
+    double drift_speed = 0.5;      ///< m/s
+    double gap = 0.005;            ///< sheet front to cone face at the sheet bottom, m
     // A sheet that meets the rigid cone at full speed sends a stress wave of about rho c v
     // (135 kPa for the default ice at 0.5 m/s, five times the bond tensile strength) that
     // shatters a small sheet: the drive and the current start from rest instead, close to the
     // cone, so contact begins slowly.
-    double ramp_time = 0.5;           ///< the drift and the current rise linearly from 0 to drift_speed, s
+    double ramp_time = 0.5;  ///< the drift and the current rise linearly from 0 to drift_speed, s
     // The drive: the reservoir of ice behind the domain, moved rigidly at the drift speed.
     /// Ice behind the domain fed into it as the front is consumed, m; 0 = none: the sheet's
     /// last two rows (4 radii) are its drive.
@@ -104,41 +104,41 @@ struct LevelIceCone {
     /// sheet lacks, holds it together against the cone's wedging); 0 = free sides.
     int confined = 1;
     // cone
-    double diameter = 0.5;            ///< waterline diameter D, m
-    double cone_angle = 60.0;         ///< from the horizontal, deg
-    double neck_diameter = 0.25;      ///< m
-    double structure_friction = 0.12; ///< ice-steel, -
-    int segments = 48;                ///< facets around the cone
+    double diameter = 0.5;             ///< waterline diameter D, m
+    double cone_angle = 60.0;          ///< from the horizontal, deg
+    double neck_diameter = 0.25;       ///< m
+    double structure_friction = 0.12;  ///< ice-steel, -
+    int segments = 48;                 ///< facets around the cone
     // water (water/water.hpp)
-    double water_density = 1025.0;    ///< kg/m^3
-    double drag_coefficient = 0.5;    ///< form drag on exposed edges C_d, - (Lu et al. 2011: 0.5-1)
-    double skin_friction = 0.004;     ///< skin friction on the wetted bottom C_w, - (McPhee 1980: 0.003-0.006)
+    double water_density = 1025.0;  ///< kg/m^3
+    double drag_coefficient = 0.5;  ///< form drag on exposed edges C_d, - (Lu et al. 2011: 0.5-1)
+    double skin_friction = 0.004;   ///< skin friction on the wetted bottom C_w, - (McPhee 1980: 0.003-0.006)
     /// 1 = heave added mass rho_w L_a per unit area (deep water, wavelength 2 pi L_a; Squire et
     /// al. 1996), 0 = none.
     int added_mass = 1;
-    double added_mass_length = 0.0;   ///< L_a, m; 0 = the ice's characteristic length Lc
+    double added_mass_length = 0.0;  ///< L_a, m; 0 = the ice's characteristic length Lc
     /// Absorbing bands along both sides and the rear of the domain (Israeli & Orszag 1981):
     /// width, m (0 = none), and the damping rate at their outer edge, 1/s.
     double sponge_width = 0.0;
     double sponge_rate = 2.0;
     // run
-    double t_end = 2.0;               ///< simulated time, s
-    double dt = 0.0;                  ///< s; 0 = dt_safety x critical
-    double dt_safety = 0.4;           ///< fraction of the critical step (power-iteration estimate of the bonded sheet), -
-    double sample_every = 1e-3;       ///< load sampling interval, s
-    double frame_every = 0.1;         ///< VTK frame interval, s; 0 = no frames
+    double t_end = 2.0;          ///< simulated time, s
+    double dt = 0.0;             ///< s; 0 = dt_safety x critical
+    double dt_safety = 0.4;      ///< fraction of the critical step (power-iteration estimate of the bonded sheet), -
+    double sample_every = 1e-3;  ///< load sampling interval, s
+    double frame_every = 0.1;    ///< VTK frame interval, s; 0 = no frames
     std::string output_dir = "out/cone";
     // Long runs in parts: a checkpoint (output_dir/checkpoint.bin) at sample times; a run that
     // reaches wall_limit saves one and stops; resume = 1 continues from it bit for bit (the
     // records up to it are kept), and t_end may be raised to run on.
-    double checkpoint_every = 0.0;    ///< simulated s between checkpoints; 0 = only at wall_limit
-    double wall_limit = 0.0;          ///< wall s after which the run saves a checkpoint and stops; 0 = none
-    int resume = 0;                   ///< 1 = continue from output_dir/checkpoint.bin
+    double checkpoint_every = 0.0;  ///< simulated s between checkpoints; 0 = only at wall_limit
+    double wall_limit = 0.0;        ///< wall s after which the run saves a checkpoint and stops; 0 = none
+    int resume = 0;                 ///< 1 = continue from output_dir/checkpoint.bin
     // design-code inputs: macro properties of the DEM ice (from the virtual laboratory)
     // What the calibration achieved with the bonds above (bending E on the nominal section).
     double flexural_strength = 50.08e3;  ///< sigma_f for ISO 19906 and Ralston, Pa
     double youngs_modulus = 83.29e6;     ///< E for the ISO characteristic length, Pa
-    double rubble_height = 0.0;       ///< ISO hr; 0 for a narrow cone that clears its ice, m
+    double rubble_height = 0.0;          ///< ISO hr; 0 for a narrow cone that clears its ice, m
 
     /// The sheets' packing: random dense, radii D/2 (1 +- 0.2), bonds across gaps up to 0.7 r,
     /// 200 relaxation sweeps per size step (solid fraction about 0.53).
@@ -171,11 +171,14 @@ struct LevelIceCone {
       v("ice_restitution", ice_restitution, "-", io::above(0.0).upto(1.0), "ice-ice restitution");
       v("drift_speed", drift_speed, "m/s", io::above(0.0).upto(10.0), "ice drift speed");
       v("gap", gap, "m", io::at_least(0.0), "initial gap between sheet bottom and cone face");
-      v("ramp_time", ramp_time, "s", io::at_least(0.0), "drift and current rise from rest over this time (0 = start at speed)");
-      v("feed_length", feed_length, "m", io::at_least(0.0), "ice behind the domain fed in as the front is consumed (0 = none)");
+      v("ramp_time", ramp_time, "s", io::at_least(0.0),
+        "drift and current rise from rest over this time (0 = start at speed)");
+      v("feed_length", feed_length, "m", io::at_least(0.0),
+        "ice behind the domain fed in as the front is consumed (0 = none)");
       v("drive_free_heave", drive_free_heave, "-", io::at_least(0).upto(1),
         "without feed: 0 = rigid driven rear rows, 1 = rear rows pushed horizontally, free to heave and turn");
-      v("sink_distance", sink_distance, "m", io::at_least(0.0), "ice this far past the cone axis leaves the domain (0 = never)");
+      v("sink_distance", sink_distance, "m", io::at_least(0.0),
+        "ice this far past the cone axis leaves the domain (0 = never)");
       v("confined", confined, "-", io::at_least(0).upto(1), "1 = frictionless side walls, 0 = free sides");
       v("diameter", diameter, "m", io::above(0.0), "cone waterline diameter D");
       v("cone_angle", cone_angle, "deg", io::above(0.0).below(90.0), "cone angle from the horizontal");
@@ -184,10 +187,12 @@ struct LevelIceCone {
       v("segments", segments, "-", io::at_least(8).upto(1024), "facets around the cone");
       v("water_density", water_density, "kg/m^3", io::above(0.0), "water density");
       v("drag_coefficient", drag_coefficient, "-", io::at_least(0.0), "form drag coefficient on exposed edges");
-      v("skin_friction", skin_friction, "-", io::at_least(0.0).below(1.0), "skin friction coefficient on the wetted bottom");
+      v("skin_friction", skin_friction, "-", io::at_least(0.0).below(1.0),
+        "skin friction coefficient on the wetted bottom");
       v("added_mass", added_mass, "-", io::at_least(0).upto(1), "1 = heave added mass rho_w L_a per unit area");
       v("added_mass_length", added_mass_length, "m", io::at_least(0.0), "added-mass length L_a (0 = Lc of the ice)");
-      v("sponge_width", sponge_width, "m", io::at_least(0.0), "width of the absorbing bands at the sides and rear (0 = none)");
+      v("sponge_width", sponge_width, "m", io::at_least(0.0),
+        "width of the absorbing bands at the sides and rear (0 = none)");
       v("sponge_rate", sponge_rate, "1/s", io::at_least(0.0), "damping rate at the bands' outer edge");
       v("t_end", t_end, "s", io::above(0.0), "simulated time");
       v("dt", dt, "s", io::at_least(0.0), "time step (0 = automatic)");
@@ -195,8 +200,10 @@ struct LevelIceCone {
       v("sample_every", sample_every, "s", io::above(0.0), "load sampling interval");
       v("frame_every", frame_every, "s", io::at_least(0.0), "VTK frame interval (0 = none)");
       v("output_dir", output_dir, "", "output folder");
-      v("checkpoint_every", checkpoint_every, "s", io::at_least(0.0), "simulated time between checkpoints (0 = only at wall_limit)");
-      v("wall_limit", wall_limit, "s", io::at_least(0.0), "wall time after which the run saves a checkpoint and stops (0 = none)");
+      v("checkpoint_every", checkpoint_every, "s", io::at_least(0.0),
+        "simulated time between checkpoints (0 = only at wall_limit)");
+      v("wall_limit", wall_limit, "s", io::at_least(0.0),
+        "wall time after which the run saves a checkpoint and stops (0 = none)");
       v("resume", resume, "-", io::at_least(0).upto(1), "1 = continue from output_dir/checkpoint.bin");
       v("flexural_strength", flexural_strength, "Pa", io::above(0.0), "sigma_f for the design codes");
       v("youngs_modulus", youngs_modulus, "Pa", io::above(0.0), "ice E for the design codes");
@@ -254,18 +261,20 @@ struct LevelIceCone {
       // The two driven rear rows (4 radii) are rigid: they must not reach the cone face.
       const double reach = p.sheet_length - 4 * p.radius + p.gap;
       if (travel >= reach)
-        fail("the drift by t_end, " + num(travel) + " m, would drive the rigid rear rows of the sheet into the cone; "
-             "allowed range (gap, sheet_length - 4 radius + gap) = (" + num(p.gap) + ", " + num(reach) + ") m, or a feed_length");
+        fail("the drift by t_end, " + num(travel) +
+             " m, would drive the rigid rear rows of the sheet into the cone; "
+             "allowed range (gap, sheet_length - 4 radius + gap) = (" +
+             num(p.gap) + ", " + num(reach) + ") m, or a feed_length");
     }
     if (p.sponge_width > 0 && 2 * p.sponge_width >= p.sheet_width)
-      fail("sponge_width = " + num(p.sponge_width) + " m: the bands on both sides would cover the sheet; allowed range [0, " +
-           num(p.sheet_width / 2) + ") m");
+      fail("sponge_width = " + num(p.sponge_width) +
+           " m: the bands on both sides would cover the sheet; allowed range [0, " + num(p.sheet_width / 2) + ") m");
     if (p.sponge_width > 0 && p.sponge_width >= p.sheet_length)
       fail("sponge_width = " + num(p.sponge_width) + " m is not below sheet_length = " + num(p.sheet_length) +
            " m: the rear band would cover the domain");
     if (p.sink_distance > 0 && p.sink_distance <= p.diameter / 2)
-      fail("sink_distance = " + num(p.sink_distance) + " m lies inside the cone's waterline radius " + num(p.diameter / 2) +
-           " m; allowed range (" + num(p.diameter / 2) + ", inf) m, or 0");
+      fail("sink_distance = " + num(p.sink_distance) + " m lies inside the cone's waterline radius " +
+           num(p.diameter / 2) + " m; allowed range (" + num(p.diameter / 2) + ", inf) m, or 0");
   }
 
   /// Drift speed at time t (the linear start-up ramp), m/s, and the distance drifted by t, m.
@@ -312,7 +321,8 @@ struct LevelIceCone {
   }
 
   /// A side wall: the vertical rectangle y = y0 over x in [x0, x1], z in [z0, z1], facing the sheet.
-  static geometry::TriangleMesh side_wall(const std::string& name, double y0, double x0, double x1, double z0, double z1) {
+  static geometry::TriangleMesh side_wall(const std::string& name, double y0, double x0, double x1, double z0,
+                                          double z1) {
     geometry::TriangleMesh m;
     m.name = name;
     m.vertices = {{x0, y0, z0}, {x1, y0, z0}, {x1, y0, z1}, {x0, y0, z1}};
@@ -343,8 +353,13 @@ struct LevelIceCone {
       // Bands along both sides and at the rear (the feed line, or the drive rows); the front,
       // where the cone is, stays open.
       const double rear = p.feed_length > 0 ? l.feed : l.feed + 4 * p.radius;
-      s.water.sponge = {.width = p.sponge_width, .rate = p.sponge_rate, .x_lo = rear, .x_hi = rear + 1e6,
-                        .y_lo = -p.sheet_width / 2, .y_hi = p.sheet_width / 2, .edges = 1u | 4u | 8u};
+      s.water.sponge = {.width = p.sponge_width,
+                        .rate = p.sponge_rate,
+                        .x_lo = rear,
+                        .x_hi = rear + 1e6,
+                        .y_lo = -p.sheet_width / 2,
+                        .y_hi = p.sheet_width / 2,
+                        .edges = 1u | 4u | 8u};
     }
     // The current moves with the sheet, so undisturbed ice feels no drag (drifting sheet).
     s.water.current = {drift_speed_at(p, 0), 0, 0};
@@ -432,23 +447,23 @@ struct LevelIceCone {
     /// Ice load on the cone in the drift direction, N, after first contact (and the start-up
     /// ramp) plus a quarter of the rest: from steady_from to the end.
     analysis::LoadStatistics fx;
-    double steady_from = 0;        ///< s
+    double steady_from = 0;  ///< s
     /// The same over the window: those samples while the intact ice between the farthest crack
     /// and the rear boundary is at least 3 Lc long (a sheet cracked far out is no longer level
     /// ice); empty (window_s = 0) when it never was, for at least 16 samples.
     analysis::LoadStatistics fx_window;
-    double window_s = 0;           ///< length of the window, s (its samples need not be contiguous)
-    double lc = 0;                 ///< characteristic length of the ice, m
-    double intact_min = 0;         ///< shortest intact length after first contact, m
-    double intact_end = 0;         ///< intact length at the end, m
+    double window_s = 0;    ///< length of the window, s (its samples need not be contiguous)
+    double lc = 0;          ///< characteristic length of the ice, m
+    double intact_min = 0;  ///< shortest intact length after first contact, m
+    double intact_end = 0;  ///< intact length at the end, m
     /// Hz, Welch PSD of the longest contiguous part of the window, or of the load after
     /// steady_from when that part is shorter than a quarter of it (spectrum_of_window says which).
     double dominant_frequency = 0;
     bool spectrum_of_window = false;
-    analysis::Psd psd;             ///< that spectrum (empty with fewer than 16 samples)
-    std::size_t psd_segment = 0;   ///< its Welch segment, samples
-    double psd_span_s = 0;         ///< the span of load it was taken over, s
-    double breaking_length = 0;    ///< v / f, m
+    analysis::Psd psd;            ///< that spectrum (empty with fewer than 16 samples)
+    std::size_t psd_segment = 0;  ///< its Welch segment, samples
+    double psd_span_s = 0;        ///< the span of load it was taken over, s
+    double breaking_length = 0;   ///< v / f, m
     /// Where the ice fails, from the break log: distances of the tensile bond breaks of the
     /// window from the waterline circle (the cone axis is z through the origin), m. A flexural
     /// crack opens in tension; NaN with fewer than 4 such breaks.
@@ -458,13 +473,13 @@ struct LevelIceCone {
     double break_distance_p75 = std::numeric_limits<double>::quiet_NaN();
     /// Cracks of the whole run (analysis/break_log.hpp), those that reach a side or the rear.
     std::size_t cracks = 0, cracks_to_boundary = 0;
-    double longest_crack = 0;      ///< m
+    double longest_crack = 0;  ///< m
     /// Load events of the window (after steady_from when there is none) whose ending crack was
     /// found, and the median of their
     /// breaking lengths (distance of that crack from the cone), m.
     std::size_t events = 0;
     double event_breaking_length = std::numeric_limits<double>::quiet_NaN();
-    double iso = 0, ralston = 0;   ///< horizontal design loads, N
+    double iso = 0, ralston = 0;  ///< horizontal design loads, N
     std::size_t broken = 0, bonds = 0;
     double wall_s = 0;       ///< wall time of this run's steps (since the resume, when resumed), s
     double simulated_s = 0;  ///< simulated time those steps covered, s
@@ -568,7 +583,8 @@ struct LevelIceCone {
     }
     std::vector<double> dist;
     for (const auto& b : r.breaks)
-      if (b.mode == int(bonds::BreakMode::tension) && b.t >= out.steady_from) dist.push_back(std::hypot(b.x, b.y) - p.diameter / 2);
+      if (b.mode == int(bonds::BreakMode::tension) && b.t >= out.steady_from)
+        dist.push_back(std::hypot(b.x, b.y) - p.diameter / 2);
     out.tensile_breaks = dist.size();
     if (dist.size() >= 4) {
       out.break_distance_p25 = analysis::quantile(dist, 0.25);
@@ -621,9 +637,9 @@ struct LevelIceCone {
       check_resume_params(p, dir / "params.cfg");
       sim.restore_checkpoint(checkpoint);
       if (!(double(sim.time()) < p.t_end))
-        throw io::ParameterError("resume = 1 with t_end = " + std::to_string(p.t_end) + " s: the checkpoint is at t = " +
-                                 std::to_string(double(sim.time())) + " s; allowed range (" +
-                                 std::to_string(double(sim.time())) + ", inf) s");
+        throw io::ParameterError("resume = 1 with t_end = " + std::to_string(p.t_end) +
+                                 " s: the checkpoint is at t = " + std::to_string(double(sim.time())) +
+                                 " s; allowed range (" + std::to_string(double(sim.time())) + ", inf) s");
       kept_loads = io::read_csv_rows_until(dir / "loads.csv", double(sim.time()));
       kept_breaks = io::read_csv_rows_until(dir / "breaks.csv", double(sim.time()));
     }
@@ -632,11 +648,13 @@ struct LevelIceCone {
       std::ofstream cfg(dir / "params.cfg");
       io::write_config(cfg, p);
     }
-    log << "level ice on a cone: " << sim.size() << " spheres (" << sim.live_count() << " in the domain, the rest in its feed), "
-        << sim.bond_count() << " bonds, " << p.packing.packing << " packing, h / D = " << p.thickness / (2 * p.radius)
-        << ", Lc = " << lc << " m\n  dt = " << sim.dt() << " s (critical " << sim.critical_time_step() << " s, "
-        << sim.time_step_limit() << ")\n";
-    if (p.resume) log << "resumed from " << checkpoint.string() << " at t = " << sim.time() << " s (step " << sim.step_count() << ")\n";
+    log << "level ice on a cone: " << sim.size() << " spheres (" << sim.live_count()
+        << " in the domain, the rest in its feed), " << sim.bond_count() << " bonds, " << p.packing.packing
+        << " packing, h / D = " << p.thickness / (2 * p.radius) << ", Lc = " << lc << " m\n  dt = " << sim.dt()
+        << " s (critical " << sim.critical_time_step() << " s, " << sim.time_step_limit() << ")\n";
+    if (p.resume)
+      log << "resumed from " << checkpoint.string() << " at t = " << sim.time() << " s (step " << sim.step_count()
+          << ")\n";
     io::CsvWriter loads(dir / "loads.csv",
                         {"t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "broken_bonds", "kinetic_energy", "intact_length"});
     io::CsvWriter breaks(dir / "breaks.csv", {"t", "x", "y", "z", "mode", "i", "j"});
@@ -676,25 +694,29 @@ struct LevelIceCone {
     // The reservoir's ice that has crossed the feed line joins the domain; ice that has drifted
     // past the sink leaves it.
     probes::Every feed{p.sample_every, [&](Sim& s, const RunClock&) {
-      if (p.feed_length > 0) s.release({T(l.feed), -big, -big}, {big, big, big});
-      if (p.sink_distance > 0) s.retire_outside({-big, -big, -big}, {T(p.sink_distance), big, big});
-    }};
+                         if (p.feed_length > 0) s.release({T(l.feed), -big, -big}, {big, big, big});
+                         if (p.sink_distance > 0) s.retire_outside({-big, -big, -big}, {T(p.sink_distance), big, big});
+                       }};
     probes::BreakLog break_probe{p.sample_every, [&](const auto& b) {
-      record_break({double(b.time), double(b.point.x), double(b.point.y), double(b.point.z), double(int(b.mode)),
-                    double(b.i), double(b.j)});
-    }};
+                                   record_break({double(b.time), double(b.point.x), double(b.point.y),
+                                                 double(b.point.z), double(int(b.mode)), double(b.i), double(b.j)});
+                                 }};
     // Ice load on the structure, N and N m about the cone axis at the waterline.
-    probes::Every load_probe{p.sample_every, [&](Sim& s, const RunClock&) {
-      const auto load = s.wall_load(0);
-      const auto e = s.energies();
-      const double t = double(s.time());
-      record_load({t, double(load.force.x), double(load.force.y), double(load.force.z), double(load.moment.x),
-                   double(load.moment.y), double(load.moment.z), double(s.broken_bond_count()),
-                   double(e.kinetic_translation + e.kinetic_rotation), intact_length(t)});
-    }};
+    probes::Every load_probe{
+        p.sample_every, [&](Sim& s, const RunClock&) {
+          const auto load = s.wall_load(0);
+          const auto e = s.energies();
+          const double t = double(s.time());
+          record_load({t, double(load.force.x), double(load.force.y), double(load.force.z), double(load.moment.x),
+                       double(load.moment.y), double(load.moment.z), double(s.broken_bond_count()),
+                       double(e.kinetic_translation + e.kinetic_rotation), intact_length(t)});
+        }};
     probes::Progress progress(log, p.t_end, p.sample_every);
-    probes::Checkpoints checkpoints{.path = checkpoint, .seconds = p.sample_every, .checkpoint_every = p.checkpoint_every,
-                                    .wall_limit = p.wall_limit, .flush = [&] {
+    probes::Checkpoints checkpoints{.path = checkpoint,
+                                    .seconds = p.sample_every,
+                                    .checkpoint_every = p.checkpoint_every,
+                                    .wall_limit = p.wall_limit,
+                                    .flush = [&] {
                                       loads.flush();
                                       breaks.flush();
                                     }};
@@ -714,9 +736,10 @@ struct LevelIceCone {
       io::CsvWriter psd_csv(dir / "psd.csv", {"f", "psd"});
       for (std::size_t k = 0; k < out.psd.frequency.size(); ++k) psd_csv.row({out.psd.frequency[k], out.psd.psd[k]});
       psd_csv.flush();
-      log << "PSD: Welch, " << out.psd.window << " window, " << out.psd_segment << " samples per segment, 50 % overlap, over "
-          << out.psd_span_s << " s "
-          << (out.spectrum_of_window ? std::string("of the window") : "after t = " + std::to_string(out.steady_from) + " s")
+      log << "PSD: Welch, " << out.psd.window << " window, " << out.psd_segment
+          << " samples per segment, 50 % overlap, over " << out.psd_span_s << " s "
+          << (out.spectrum_of_window ? std::string("of the window")
+                                     : "after t = " + std::to_string(out.steady_from) + " s")
           << "\n";
     }
 
@@ -727,46 +750,50 @@ struct LevelIceCone {
   /// (bonds broke, the mean horizontal load is positive).
   static int print_summary(std::ostream& os, const Summary& s, const Params& p) {
     const double k = s.breaking_length / p.thickness;
-    const std::string stopped =
-        s.stopped_at > 0 ? "stopped by wall_limit at t = " + std::to_string(s.stopped_at) + " s of t_end = " +
-                               std::to_string(p.t_end) + " s; checkpoint saved, resume=1 continues\n"
-                         : std::string();
+    const std::string stopped = s.stopped_at > 0 ? "stopped by wall_limit at t = " + std::to_string(s.stopped_at) +
+                                                       " s of t_end = " + std::to_string(p.t_end) +
+                                                       " s; checkpoint saved, resume=1 continues\n"
+                                                 : std::string();
     char buf[3072];
-    std::snprintf(buf, sizeof buf,
-                  "horizontal ice load after first contact (t >= %.3f s): mean %.4g N, std %.4g N, max %.4g N, mean of peaks "
-                  "%.4g N (%zu peaks)\n"
-                  "ISO 19906 (Croasdale): %.4g N   Ralston: %.4g N   (sigma_f = %.3g Pa, E = %.3g Pa, hr = %.3g m)\n"
-                  "max / ISO = %.3f, mean / ISO = %.3f, mean of peaks / ISO = %.3f\n",
-                  s.steady_from, s.fx.mean, s.fx.std_dev, s.fx.max, s.fx.peak_mean, s.fx.peak_count, s.iso, s.ralston,
-                  p.flexural_strength, p.youngs_modulus, p.rubble_height, s.fx.max / s.iso, s.fx.mean / s.iso,
-                  s.fx.peak_mean / s.iso);
+    std::snprintf(
+        buf, sizeof buf,
+        "horizontal ice load after first contact (t >= %.3f s): mean %.4g N, std %.4g N, max %.4g N, mean of peaks "
+        "%.4g N (%zu peaks)\n"
+        "ISO 19906 (Croasdale): %.4g N   Ralston: %.4g N   (sigma_f = %.3g Pa, E = %.3g Pa, hr = %.3g m)\n"
+        "max / ISO = %.3f, mean / ISO = %.3f, mean of peaks / ISO = %.3f\n",
+        s.steady_from, s.fx.mean, s.fx.std_dev, s.fx.max, s.fx.peak_mean, s.fx.peak_count, s.iso, s.ralston,
+        p.flexural_strength, p.youngs_modulus, p.rubble_height, s.fx.max / s.iso, s.fx.mean / s.iso,
+        s.fx.peak_mean / s.iso);
     os << buf;
     if (s.window_s > 0)
-      std::snprintf(buf, sizeof buf,
-                    "window (intact ice >= 3 Lc = %.3f m), %.3f s: mean %.4g N, max %.4g N, mean of peaks %.4g N (%zu peaks); "
-                    "max / ISO = %.3f, mean / ISO = %.3f\n",
-                    3 * s.lc, s.window_s, s.fx_window.mean, s.fx_window.max, s.fx_window.peak_mean, s.fx_window.peak_count,
-                    s.fx_window.max / s.iso, s.fx_window.mean / s.iso);
+      std::snprintf(
+          buf, sizeof buf,
+          "window (intact ice >= 3 Lc = %.3f m), %.3f s: mean %.4g N, max %.4g N, mean of peaks %.4g N (%zu peaks); "
+          "max / ISO = %.3f, mean / ISO = %.3f\n",
+          3 * s.lc, s.window_s, s.fx_window.mean, s.fx_window.max, s.fx_window.peak_mean, s.fx_window.peak_count,
+          s.fx_window.max / s.iso, s.fx_window.mean / s.iso);
     else
-      std::snprintf(buf, sizeof buf,
-                    "no window: the intact ice was never 3 Lc = %.3f m long after first contact (shortest %.3f m, at the end "
-                    "%.3f m); the loads above are those of a sheet too short to stand for level ice\n",
-                    3 * s.lc, s.intact_min, s.intact_end);
+      std::snprintf(
+          buf, sizeof buf,
+          "no window: the intact ice was never 3 Lc = %.3f m long after first contact (shortest %.3f m, at the end "
+          "%.3f m); the loads above are those of a sheet too short to stand for level ice\n",
+          3 * s.lc, s.intact_min, s.intact_end);
     os << buf;
-    std::snprintf(buf, sizeof buf,
-                  "dominant frequency %.3f Hz (%s); breaking length v/f = %.3f m = %.2f h (design range K = 4-7: %.3f-%.3f Hz)\n"
-                  "cracks: %zu, reaching a side or the rear: %zu, longest %.3f m; load events with their crack: %zu, "
-                  "breaking length (median) %.3f m = %.2f h\n"
-                  "tensile bond breaks after t = %.3f s: %zu, distance from the waterline circle: median %.3f m = %.2f h "
-                  "(quartiles %.3f-%.3f m)\n"
-                  "broken bonds %zu of %zu (%.1f %%); wall time %.1f s for %.3f s simulated (%.1f s per simulated s)\n%s",
-                  s.dominant_frequency, s.spectrum_of_window ? "of the window" : "after first contact", s.breaking_length, k,
-                  analysis::breaking_frequency(p.drift_speed, p.thickness, 7.0),
-                  analysis::breaking_frequency(p.drift_speed, p.thickness, 4.0), s.cracks, s.cracks_to_boundary,
-                  s.longest_crack, s.events, s.event_breaking_length, s.event_breaking_length / p.thickness, s.steady_from,
-                  s.tensile_breaks, s.break_distance_median, s.break_distance_median / p.thickness, s.break_distance_p25,
-                  s.break_distance_p75, s.broken, s.bonds, s.bonds ? 100.0 * double(s.broken) / double(s.bonds) : 0.0,
-                  s.wall_s, s.simulated_s, s.simulated_s > 0 ? s.wall_s / s.simulated_s : 0.0, stopped.c_str());
+    std::snprintf(
+        buf, sizeof buf,
+        "dominant frequency %.3f Hz (%s); breaking length v/f = %.3f m = %.2f h (design range K = 4-7: %.3f-%.3f Hz)\n"
+        "cracks: %zu, reaching a side or the rear: %zu, longest %.3f m; load events with their crack: %zu, "
+        "breaking length (median) %.3f m = %.2f h\n"
+        "tensile bond breaks after t = %.3f s: %zu, distance from the waterline circle: median %.3f m = %.2f h "
+        "(quartiles %.3f-%.3f m)\n"
+        "broken bonds %zu of %zu (%.1f %%); wall time %.1f s for %.3f s simulated (%.1f s per simulated s)\n%s",
+        s.dominant_frequency, s.spectrum_of_window ? "of the window" : "after first contact", s.breaking_length, k,
+        analysis::breaking_frequency(p.drift_speed, p.thickness, 7.0),
+        analysis::breaking_frequency(p.drift_speed, p.thickness, 4.0), s.cracks, s.cracks_to_boundary, s.longest_crack,
+        s.events, s.event_breaking_length, s.event_breaking_length / p.thickness, s.steady_from, s.tensile_breaks,
+        s.break_distance_median, s.break_distance_median / p.thickness, s.break_distance_p25, s.break_distance_p75,
+        s.broken, s.bonds, s.bonds ? 100.0 * double(s.broken) / double(s.bonds) : 0.0, s.wall_s, s.simulated_s,
+        s.simulated_s > 0 ? s.wall_s / s.simulated_s : 0.0, stopped.c_str());
     os << buf;
     if (s.stopped_at > 0) return 0;  // a part of a longer run: judged when it is complete
     return (s.broken > 0 && s.fx.mean > 0) ? 0 : 1;

@@ -35,21 +35,21 @@ namespace icedem::scenarios {
 struct SizeEffectStudy {
   struct Params {
     std::string compression_specimens =
-        "70x70x175,100x100x250,150x150x375,200x200x500,1000x1000x2500,2000x2000x5000";  ///< a x a x H, mm
+        "70x70x175,100x100x250,150x150x375,200x200x500,1000x1000x2500,2000x2000x5000";       ///< a x a x H, mm
     std::string bending_specimens = "37.5x37.5x250,75x75x500,112.5x112.5x750,150x150x1000";  ///< b x h x L0, mm
-    std::string compression_d_over_l = "0.2,0.1,0.05";          ///< D/a values
-    std::string bending_d_over_l = "0.25,0.125,0.0833333333";  ///< D/h values
-    long max_particles = 0;             ///< skip runs with more spheres (0 = no limit)
-    bool quick = false;                 ///< CI subset: the smallest specimen of each test at coarse D/L
+    std::string compression_d_over_l = "0.2,0.1,0.05";                                       ///< D/a values
+    std::string bending_d_over_l = "0.25,0.125,0.0833333333";                                ///< D/h values
+    long max_particles = 0;  ///< skip runs with more spheres (0 = no limit)
+    bool quick = false;      ///< CI subset: the smallest specimen of each test at coarse D/L
     PackingParams packing{};
     BondedIceParams ice{};
-    double platen_speed = 0.0875;       ///< approach speed of the platens, m/s (0.5 1/s on the 175 mm prism)
-    double loader_speed = 0.025;        ///< bending loader speed, m/s
-    double local_damping = 0.7;         ///< -
-    double dt_safety = 0.35;            ///< fraction of the critical step (as compression and bending)
+    double platen_speed = 0.0875;  ///< approach speed of the platens, m/s (0.5 1/s on the 175 mm prism)
+    double loader_speed = 0.025;   ///< bending loader speed, m/s
+    double local_damping = 0.7;    ///< -
+    double dt_safety = 0.35;       ///< fraction of the critical step (as compression and bending)
     std::string output_dir = "out/size_effect";
-    bool write_runs = false;            ///< keep every run's curves in output_dir/runs/
-    std::string from_tables;            ///< no runs: fit and plot the rows of these table.csv files (comma separated)
+    bool write_runs = false;  ///< keep every run's curves in output_dir/runs/
+    std::string from_tables;  ///< no runs: fit and plot the rows of these table.csv files (comma separated)
 
     template <class V>
     void describe(V& v) {
@@ -86,7 +86,7 @@ struct SizeEffectStudy {
     /// Part of the nominal section the spheres fill: compression A_packed / a^2; bending
     /// I_packed / I (for E) and b_p h_p^2 / (b h^2) (for sigma_f), with the spheres' extents.
     double fill_modulus = 1, fill_strength = 1;
-    double run_time = 0;            ///< s
+    double run_time = 0;  ///< s
     std::uint64_t steps = 0;
     bool ok = false;
     std::string note;
@@ -206,9 +206,10 @@ struct SizeEffectStudy {
     auto skipped = [&](std::size_t n) { return p.max_particles > 0 && n > std::size_t(p.max_particles); };
     auto report = [&](const Row& r) {
       char buf[512];
-      std::snprintf(buf, sizeof buf, "[%zu/%zu] %-11s %-17s D/L = %.4g: %zu spheres, E = %.4g Pa, sigma = %.4g Pa, %.1f s%s%s\n",
-                    index, total, r.test.c_str(), r.specimen.c_str(), r.d_over_l, r.particles, r.youngs_modulus,
-                    r.strength, r.run_time, r.note.empty() ? "" : "  ", r.note.c_str());
+      std::snprintf(buf, sizeof buf,
+                    "[%zu/%zu] %-11s %-17s D/L = %.4g: %zu spheres, E = %.4g Pa, sigma = %.4g Pa, %.1f s%s%s\n", index,
+                    total, r.test.c_str(), r.specimen.c_str(), r.d_over_l, r.particles, r.youngs_modulus, r.strength,
+                    r.run_time, r.note.empty() ? "" : "  ", r.note.c_str());
       log << buf << std::flush;
     };
     for (const auto& d : comp)
@@ -280,8 +281,7 @@ struct SizeEffectStudy {
         r.length = d[1];
         r.diameter = q.diameter;
         r.d_over_l = dl;
-        r.particles =
-            predicted_size({ThreePointBending::length(q), q.width, q.depth}, q.diameter, p.packing);
+        r.particles = predicted_size({ThreePointBending::length(q), q.width, q.depth}, q.diameter, p.packing);
         if (skipped(r.particles)) {
           r.note = "skipped (max_particles)";
         } else {
@@ -377,8 +377,8 @@ struct SizeEffectStudy {
       os << r.test << ',' << r.specimen << ',' << r.length << ',' << r.diameter << ',' << r.d_over_l << ','
          << r.particles << ',' << r.bonds << ',' << num(r.youngs_modulus) << ',' << num(r.youngs_modulus_alt) << ','
          << (c ? num(r.strength) : nan) << ',' << (c ? nan : num(r.strength)) << ',' << (c ? nan : num(r.first_crack))
-         << ',' << r.fill_modulus << ',' << r.fill_strength << ',' << r.run_time << ',' << r.steps
-         << ',' << backend << ',' << r.note << '\n';
+         << ',' << r.fill_modulus << ',' << r.fill_strength << ',' << r.run_time << ',' << r.steps << ',' << backend
+         << ',' << r.note << '\n';
     }
   }
 
@@ -403,9 +403,8 @@ struct SizeEffectStudy {
         {"sigma_f_first_crack", "bending", "sigma_f [Pa]", "flexural stress at the first bond break",
          [](const Row& r) { return r.first_crack; }},
         {"E_compression_gauge_packed", "compression", "E [Pa]",
-         "compression E (gauge strain) on the area the spheres fill", [](const Row& r) {
-           return r.youngs_modulus_alt / r.fill_modulus;
-         }},
+         "compression E (gauge strain) on the area the spheres fill",
+         [](const Row& r) { return r.youngs_modulus_alt / r.fill_modulus; }},
         {"E_bending_packed", "bending", "E [Pa]", "bending E on the I of the section the spheres fill",
          [](const Row& r) { return r.youngs_modulus / r.fill_modulus; }},
         {"sigma_c_packed", "compression", "sigma_c [Pa]", "sigma_c on the area the spheres fill",

@@ -27,7 +27,8 @@ namespace icedem::scenarios {
 
 /// How the spheres of a specimen are placed and bonded.
 struct PackingParams {
-  std::string packing = "hcp";   ///< "hcp" (equal spheres), "jittered" (HCP displaced at random) or "random" (dense, with a size spread)
+  std::string packing =
+      "hcp";  ///< "hcp" (equal spheres), "jittered" (HCP displaced at random) or "random" (dense, with a size spread)
   double jitter = 0.1;           ///< jittered: largest displacement / r; the spheres shrink to r (1 - jitter), -
   double size_spread = 0.2;      ///< random: radii uniform in [r (1 - s), r (1 + s)], r = D / 2, -
   double solid_fraction = 0.55;  ///< random: target sphere volume / box volume, -
@@ -43,7 +44,8 @@ struct PackingParams {
     v("packing", packing, "", io::one_of({"hcp", "jittered", "random"}),
       "sphere packing: hcp, jittered (HCP displaced at random) or random (dense, size spread)");
     v("jitter", jitter, "-", io::at_least(0.0).upto(0.15), "jittered: largest displacement / lattice radius");
-    v("size_spread", size_spread, "-", io::at_least(0.0).below(0.5), "random: relative half-width of the radius spread");
+    v("size_spread", size_spread, "-", io::at_least(0.0).below(0.5),
+      "random: relative half-width of the radius spread");
     v("solid_fraction", solid_fraction, "-", io::above(0.2).upto(0.62), "random: target solid fraction in the box");
     v("seed", seed, "-", io::range(0, 2147483647), "random: generator seed");
     v("max_sweeps", max_sweeps, "-", io::range(10, 1000000), "random: relaxation sweeps at full size");
@@ -55,15 +57,15 @@ struct PackingParams {
 /// Micro-parameters of the bonded ice: bonds (Potyondy & Cundall 2004) and the contact law
 /// that takes over when a bond has broken.
 struct BondedIceParams {
-  double density = 910.0;            ///< ice density, kg/m^3 (REFERENCE.md: 900-920)
-  double bond_modulus = 1e9;         ///< parallel-bond modulus E_b, Pa
-  double stiffness_ratio = 2.5;      ///< bond kn / ks, -
-  double radius_multiplier = 1.0;    ///< bond radius / smaller sphere radius (lambda), -
-  double tensile_strength = 1e6;     ///< bond tensile strength, Pa
-  double shear_strength = 1e6;       ///< bond shear strength, Pa
-  double contact_modulus = 0.0;      ///< Hertz modulus of broken-bond contacts, Pa; 0 = bond_modulus
-  double friction = 0.2;             ///< ice-ice friction (REFERENCE.md: 0.05-0.3), -
-  double restitution = 0.3;          ///< ice-ice restitution, -
+  double density = 910.0;          ///< ice density, kg/m^3 (REFERENCE.md: 900-920)
+  double bond_modulus = 1e9;       ///< parallel-bond modulus E_b, Pa
+  double stiffness_ratio = 2.5;    ///< bond kn / ks, -
+  double radius_multiplier = 1.0;  ///< bond radius / smaller sphere radius (lambda), -
+  double tensile_strength = 1e6;   ///< bond tensile strength, Pa
+  double shear_strength = 1e6;     ///< bond shear strength, Pa
+  double contact_modulus = 0.0;    ///< Hertz modulus of broken-bond contacts, Pa; 0 = bond_modulus
+  double friction = 0.2;           ///< ice-ice friction (REFERENCE.md: 0.05-0.3), -
+  double restitution = 0.3;        ///< ice-ice restitution, -
 
   template <class V>
   void describe(V& v) {
@@ -146,7 +148,8 @@ inline double relax_sweep(std::vector<math::Vec3<double>>& x, const std::vector<
   std::vector<std::uint32_t> count(ncell + 1, 0), order(n);
   std::vector<std::uint32_t> cell_of(n);
   for (std::size_t k = 0; k < n; ++k) {
-    cell_of[k] = std::uint32_t((std::size_t(coord(x[k].z, 2)) * dims[1] + coord(x[k].y, 1)) * dims[0] + coord(x[k].x, 0));
+    cell_of[k] =
+        std::uint32_t((std::size_t(coord(x[k].z, 2)) * dims[1] + coord(x[k].y, 1)) * dims[0] + coord(x[k].x, 0));
     ++count[cell_of[k] + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c) count[c + 1] += count[c];
@@ -229,8 +232,8 @@ inline double relax_sweep(std::vector<math::Vec3<double>>& x, const std::vector<
   const double r0 = diameter / 2, s = p.size_spread;
   const double volume = size.x * size.y * size.z;
   // Mean of r^3 for r uniform in r0 [1 - s, 1 + s]: r0^3 (1 + s^2).
-  const auto n = static_cast<std::size_t>(
-      std::llround(p.solid_fraction * volume / (detail::sphere_volume(r0) * (1 + s * s))));
+  const auto n =
+      static_cast<std::size_t>(std::llround(p.solid_fraction * volume / (detail::sphere_volume(r0) * (1 + s * s))));
   if (n < 2) throw std::invalid_argument("random packing: fewer than 2 spheres fit the box");
   std::mt19937_64 gen(static_cast<std::uint64_t>(p.seed));
   Specimen out;
@@ -300,16 +303,16 @@ inline double relax_sweep(std::vector<math::Vec3<double>>& x, const std::vector<
   // Lattice neighbours lie 2r apart; displaced, their gap is at most 2r (1 + jitter) - 2r (1 - jitter).
   s.bond_gap = 4 * p.jitter / (1 - p.jitter);
   s.solid_fraction *= std::pow(1 - p.jitter, 3);
-  s.method = "hexagonal close packing of spacing D, each sphere displaced at random by up to " + std::to_string(p.jitter) +
-             " D/2 and shrunk to diameter D (1 - " + std::to_string(p.jitter) + ")";
+  s.method = "hexagonal close packing of spacing D, each sphere displaced at random by up to " +
+             std::to_string(p.jitter) + " D/2 and shrunk to diameter D (1 - " + std::to_string(p.jitter) + ")";
   return s;
 }
 
 namespace detail {
 
 /// File of a cached random packing: FNV-1a over everything random_specimen reads.
-inline std::filesystem::path packing_cache_file(const math::Vec3<double>& lo, const math::Vec3<double>& size, double diameter,
-                                                const PackingParams& p) {
+inline std::filesystem::path packing_cache_file(const math::Vec3<double>& lo, const math::Vec3<double>& size,
+                                                double diameter, const PackingParams& p) {
   std::uint64_t h = 1469598103934665603ull;
   auto mix = [&h](const void* data, std::size_t n) {
     const auto* b = static_cast<const unsigned char*>(data);
@@ -379,8 +382,8 @@ inline void write_cached_packing(const std::filesystem::path& file, const Specim
 
 /// The specimen of packing p in the box [lo, lo + size] for spheres of (mean) diameter D (for
 /// the jittered lattice: its spacing). A random packing is read from p.cache when it is there.
-[[nodiscard]] inline Specimen make_specimen(const math::Vec3<double>& lo, const math::Vec3<double>& size, double diameter,
-                                            const PackingParams& p) {
+[[nodiscard]] inline Specimen make_specimen(const math::Vec3<double>& lo, const math::Vec3<double>& size,
+                                            double diameter, const PackingParams& p) {
   if (p.packing == "hcp") return hcp_specimen(lo, size, diameter);
   if (p.packing == "jittered") return jittered_specimen(lo, size, diameter, p);
   if (p.packing == "random") {
@@ -401,7 +404,8 @@ inline void write_cached_packing(const std::filesystem::path& file, const Specim
 
 /// Number of spheres make_specimen would place, without placing them (random packings: the
 /// count follows from the target solid fraction alone), for budgets such as max_particles.
-[[nodiscard]] inline std::size_t predicted_size(const math::Vec3<double>& size, double diameter, const PackingParams& p) {
+[[nodiscard]] inline std::size_t predicted_size(const math::Vec3<double>& size, double diameter,
+                                                const PackingParams& p) {
   if (p.packing == "hcp" || p.packing == "jittered") return hcp_specimen({}, size, diameter).size();
   const double r0 = diameter / 2, s = p.size_spread;
   return static_cast<std::size_t>(
@@ -417,8 +421,8 @@ struct AtRest {
 /// velocity_of(x) (m/s; a test starts with the quasi-static velocity field of its loading, so
 /// that the sudden start of the platens sends no stress wave through the specimen), sets the
 /// bond law from ice and bonds every pair whose gap is below bond_tolerance (plus the gap the
-/// packing itself leaves, Specimen::bond_gap) of the smaller radius (all elements of sim: add walls, not other elements, after this). Returns the id of
-/// the first element (they are consecutive) and the number of bonds.
+/// packing itself leaves, Specimen::bond_gap) of the smaller radius (all elements of sim: add walls, not other
+/// elements, after this). Returns the id of the first element (they are consecutive) and the number of bonds.
 template <class Sim, class VelocityField = AtRest>
 std::pair<Index, std::size_t> add_specimen(Sim& sim, const Specimen& s, unsigned material, const BondedIceParams& ice,
                                            double bond_tolerance, const VelocityField& velocity_of = {}) {
@@ -426,8 +430,8 @@ std::pair<Index, std::size_t> add_specimen(Sim& sim, const Specimen& s, unsigned
   Index first = 0;
   for (std::size_t k = 0; k < s.size(); ++k) {
     const math::Vec3<double> v = velocity_of(s.x[k]);
-    const Index id = sim.add_element({T(s.x[k].x), T(s.x[k].y), T(s.x[k].z)}, T(s.radius[k]), material,
-                                     {T(v.x), T(v.y), T(v.z)});
+    const Index id =
+        sim.add_element({T(s.x[k].x), T(s.x[k].y), T(s.x[k].z)}, T(s.radius[k]), material, {T(v.x), T(v.y), T(v.z)});
     if (k == 0) first = id;
   }
   sim.set_bond_params({.modulus = T(ice.bond_modulus),
@@ -441,9 +445,9 @@ std::pair<Index, std::size_t> add_specimen(Sim& sim, const Specimen& s, unsigned
 
 /// The same test rerun at half the loading rate: a quasi-static result does not change.
 struct RateCheck {
-  bool done = false;       ///< false when the check was not asked for
-  double strength = 0;     ///< sigma at half the rate, Pa
-  double modulus = 0;      ///< E at half the rate, Pa
+  bool done = false;           ///< false when the check was not asked for
+  double strength = 0;         ///< sigma at half the rate, Pa
+  double modulus = 0;          ///< E at half the rate, Pa
   double strength_change = 0;  ///< relative change of the strength, -
   double modulus_change = 0;   ///< relative change of E, -
 };

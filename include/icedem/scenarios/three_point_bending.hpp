@@ -102,31 +102,31 @@ struct ThreePointBending {
   /// Every parameter with default, unit and range. Defaults: the paper's smallest beam at
   /// D/L = 0.2 (L = h).
   struct Params {
-    double width = 0.0375;            ///< b, m (along y)
-    double depth = 0.0375;            ///< h, m (along z)
-    double span = 0.25;               ///< L0, m (support distance, along x)
-    double overhang = 0.5;            ///< beam length beyond each support, in units of h
-    double diameter = 0.0075;         ///< sphere diameter D, m
+    double width = 0.0375;     ///< b, m (along y)
+    double depth = 0.0375;     ///< h, m (along z)
+    double span = 0.25;        ///< L0, m (support distance, along x)
+    double overhang = 0.5;     ///< beam length beyond each support, in units of h
+    double diameter = 0.0075;  ///< sphere diameter D, m
     PackingParams packing{};
     BondedIceParams ice{};
-    double cylinder_diameter = 0.5;   ///< supports and loader, in units of h
-    int segments = 64;                ///< facets around each cylinder
-    double cylinder_friction = 0.1;   ///< ice-steel friction, -
-    double loader_speed = 0.025;      ///< m/s (quasi-static: see docs/ice-laboratory.md)
-    double local_damping = 0.7;       ///< Cundall local damping, -
-    double dt = 0.0;                  ///< s; 0 = dt_safety x critical
+    double cylinder_diameter = 0.5;  ///< supports and loader, in units of h
+    int segments = 64;               ///< facets around each cylinder
+    double cylinder_friction = 0.1;  ///< ice-steel friction, -
+    double loader_speed = 0.025;     ///< m/s (quasi-static: see docs/ice-laboratory.md)
+    double local_damping = 0.7;      ///< Cundall local damping, -
+    double dt = 0.0;                 ///< s; 0 = dt_safety x critical
     // 0.35 of the power-iteration critical step is the step the laboratory was validated with
     // (0.5 of the earlier, 1.48x smaller Gershgorin bound); at 0.5 the rate-halving check of the
     // smallest prism moves sigma_c by 5.6 %, above the 5 % quasi-static criterion.
-    double dt_safety = 0.35;          ///< fraction of the critical step, -
-    double max_travel = 0.02;         ///< stop at this loader travel, in units of L0
-    double stop_fraction = 0.5;       ///< stop once F has fallen below this fraction of its peak, -
-    double sample_travel = 5e-6;      ///< sampling interval of the loader travel, in units of L0
-    double fit_low = 0.1;             ///< E window: lower end, fraction of F_max
-    double fit_high = 0.4;            ///< E window: upper end, fraction of F_max
+    double dt_safety = 0.35;      ///< fraction of the critical step, -
+    double max_travel = 0.02;     ///< stop at this loader travel, in units of L0
+    double stop_fraction = 0.5;   ///< stop once F has fallen below this fraction of its peak, -
+    double sample_travel = 5e-6;  ///< sampling interval of the loader travel, in units of L0
+    double fit_low = 0.1;         ///< E window: lower end, fraction of F_max
+    double fit_high = 0.4;        ///< E window: upper end, fraction of F_max
     std::string output_dir = "out/three_point_bending";
-    bool rate_check = true;           ///< rerun at half the rate and report the change (doubles the cost)
-    bool write_files = true;          ///< write force_deflection.csv, breaks.csv, params.cfg, plot
+    bool rate_check = true;   ///< rerun at half the rate and report the change (doubles the cost)
+    bool write_files = true;  ///< write force_deflection.csv, breaks.csv, params.cfg, plot
 
     template <class V>
     void describe(V& v) {
@@ -160,7 +160,8 @@ struct ThreePointBending {
     if (p.fit_low >= p.fit_high)
       fail("fit_low = " + std::to_string(p.fit_low) + " must be below fit_high = " + std::to_string(p.fit_high));
     if (p.diameter > std::min(p.width, p.depth) / 2)
-      fail("diameter = " + std::to_string(p.diameter) + " m leaves fewer than 2 spheres across the beam; allowed "
+      fail("diameter = " + std::to_string(p.diameter) +
+           " m leaves fewer than 2 spheres across the beam; allowed "
            "range (0, min(width, depth) / 2]");
     if (p.span < 2 * p.depth)
       fail("span = " + std::to_string(p.span) + " m is below 2 depths; allowed range [2 depth, inf) (a beam)");
@@ -205,7 +206,8 @@ struct ThreePointBending {
     sim.add_wall(lying_cylinder(c_load, dc, len, p.segments, "loader"), m_steel,
                  WallMotion<T>{{0, 0, T(-p.loader_speed)}, {}, {0, 0, T(c_load.z)}});
     for (int side : {-1, 1}) {
-      const math::Vec3<double> c{side * p.span / 2, 0, detail::touching_height(sp, side * p.span / 2, dc, p.segments, -1)};
+      const math::Vec3<double> c{side * p.span / 2, 0,
+                                 detail::touching_height(sp, side * p.span / 2, dc, p.segments, -1)};
       sim.add_wall(lying_cylinder(c, dc, len, p.segments, side < 0 ? "support_left" : "support_right"), m_steel,
                    WallMotion<T>{{}, {}, {T(c.x), 0, T(c.z)}});
     }
@@ -215,22 +217,22 @@ struct ThreePointBending {
 
   /// Results of one test, SI.
   struct Result {
-    double flexural_strength = 0;      ///< sigma_f, Pa
-    double first_crack_strength = 0;   ///< 3 F L0 / (2 b h^2) with F the largest force up to the first bond break, Pa
-    double peak_force = 0;             ///< F_max, N
-    double youngs_modulus = 0;         ///< E from the beam's own deflection (neutral-axis LVDT), Pa
+    double flexural_strength = 0;     ///< sigma_f, Pa
+    double first_crack_strength = 0;  ///< 3 F L0 / (2 b h^2) with F the largest force up to the first bond break, Pa
+    double peak_force = 0;            ///< F_max, N
+    double youngs_modulus = 0;        ///< E from the beam's own deflection (neutral-axis LVDT), Pa
     double fit_r2 = 0;
     std::size_t fit_points = 0;
     double youngs_modulus_loader = 0;  ///< E from the loader travel, Pa
     double loader_r2 = 0;
-    double deflection_at_peak = 0;     ///< beam deflection at F_max, m
-    double max_kinetic_ratio = 0;      ///< max kinetic / elastic energy from the E window to the peak, -
-    double elastic_kinetic_ratio = 0;  ///< max kinetic / elastic energy inside the E window, -
+    double deflection_at_peak = 0;        ///< beam deflection at F_max, m
+    double max_kinetic_ratio = 0;         ///< max kinetic / elastic energy from the E window to the peak, -
+    double elastic_kinetic_ratio = 0;     ///< max kinetic / elastic energy inside the E window, -
     double window_top_kinetic_ratio = 0;  ///< kinetic / elastic energy at the top of the E window, -
-    double middle_third_fraction = 0;  ///< broken bonds with |x| < L0/6, of all broken bonds, -
-    double first_break_x = 0;          ///< x of the first bond to break, m
-    double packed_width = 0;           ///< y extent of the spheres, m (b nominal)
-    double packed_depth = 0;           ///< z extent of the spheres, m (h nominal)
+    double middle_third_fraction = 0;     ///< broken bonds with |x| < L0/6, of all broken bonds, -
+    double first_break_x = 0;             ///< x of the first bond to break, m
+    double packed_width = 0;              ///< y extent of the spheres, m (b nominal)
+    double packed_depth = 0;              ///< z extent of the spheres, m (h nominal)
     std::size_t particles = 0, bonds = 0, broken = 0;
     std::uint64_t steps = 0;
     double dt = 0, wall_s = 0;
@@ -359,7 +361,9 @@ struct ThreePointBending {
           .series = {{dir / "force_deflection.csv", "deflection", "force", "beam deflection (LVDT)",
                       io::PlotStyle::lines},
                      {dir / "force_deflection.csv", "loader_travel", "force", "loader travel", io::PlotStyle::lines}},
-          .title = "three-point bending", .x_label = "deflection [m]", .y_label = "force [N]",
+          .title = "three-point bending",
+          .x_label = "deflection [m]",
+          .y_label = "force [N]",
           .png = dir / "force_deflection.png"});
     }
     return out;
@@ -372,7 +376,8 @@ struct ThreePointBending {
     if (!p.rate_check) return {};
     Params q = p;
     q.loader_speed = p.loader_speed / 2;
-    return rerun_at_half_rate<ThreePointBending, Config>(q, r, [](const Result& x) { return x.flexural_strength; }, log);
+    return rerun_at_half_rate<ThreePointBending, Config>(
+        q, r, [](const Result& x) { return x.flexural_strength; }, log);
   }
 
   /// Prints sigma_f, E and the checks; returns 0 for a physical run (positive modulus and
@@ -388,19 +393,19 @@ struct ThreePointBending {
                   "quasi-static check: kinetic / elastic energy %.3g at the top of the E window (max %.3g in the "
                   "window, %.3g up to the peak; the beam's steady motion v^2 m shape^2 / 2 is part of it)\n"
                   "%zu spheres, %llu steps of %.3g s, run time %.2f s%s\n",
-                  r.flexural_strength, r.peak_force, r.deflection_at_peak, r.first_crack_strength, r.youngs_modulus, p.fit_low, p.fit_high,
-                  r.fit_points, r.fit_r2, r.youngs_modulus_loader, r.loader_r2, r.broken, r.bonds,
-                  100 * r.middle_third_fraction, r.first_break_x, r.window_top_kinetic_ratio, r.elastic_kinetic_ratio,
-                  r.max_kinetic_ratio,
-                  r.particles, static_cast<unsigned long long>(r.steps), r.dt, r.wall_s,
-                  r.failed ? "" : "\nwarning: the beam did not fail before max_travel");
+                  r.flexural_strength, r.peak_force, r.deflection_at_peak, r.first_crack_strength, r.youngs_modulus,
+                  p.fit_low, p.fit_high, r.fit_points, r.fit_r2, r.youngs_modulus_loader, r.loader_r2, r.broken,
+                  r.bonds, 100 * r.middle_third_fraction, r.first_break_x, r.window_top_kinetic_ratio,
+                  r.elastic_kinetic_ratio, r.max_kinetic_ratio, r.particles, static_cast<unsigned long long>(r.steps),
+                  r.dt, r.wall_s, r.failed ? "" : "\nwarning: the beam did not fail before max_travel");
     os << buf;
     if (c.done) {
       std::snprintf(buf, sizeof buf, "at half the loading rate: sigma_f = %.4g Pa (%+.2f %%), E = %.4g Pa (%+.2f %%)\n",
                     c.strength, 100 * c.strength_change, c.modulus, 100 * c.modulus_change);
       os << buf;
     }
-    const bool ok = (!c.done || std::abs(c.strength_change) < 0.05) && r.youngs_modulus > 0 && r.flexural_strength > 0 && r.failed && r.window_top_kinetic_ratio < 0.02;
+    const bool ok = (!c.done || std::abs(c.strength_change) < 0.05) && r.youngs_modulus > 0 &&
+                    r.flexural_strength > 0 && r.failed && r.window_top_kinetic_ratio < 0.02;
     return ok ? 0 : 1;
   }
 };

@@ -38,27 +38,27 @@ struct UniaxialCompression {
   /// Every parameter with default, unit and range. Defaults: the paper's smallest specimen at
   /// D/L = 0.1.
   struct Params {
-    double side = 0.07;               ///< a, m
-    double height = 0.175;            ///< H, m
-    double diameter = 0.007;          ///< sphere diameter D (mean for a random packing), m
+    double side = 0.07;       ///< a, m
+    double height = 0.175;    ///< H, m
+    double diameter = 0.007;  ///< sphere diameter D (mean for a random packing), m
     PackingParams packing{};
     BondedIceParams ice{};
-    double platen_friction = 0.1;     ///< ice-steel friction (REFERENCE.md: 0.1-0.15), -
-    double strain_rate = 0.5;         ///< nominal strain rate, 1/s (quasi-static: see docs/ice-laboratory.md)
-    double local_damping = 0.7;       ///< Cundall local damping (Potyondy & Cundall 2004 use 0.7), -
-    double dt = 0.0;                  ///< s; 0 = dt_safety x critical
+    double platen_friction = 0.1;  ///< ice-steel friction (REFERENCE.md: 0.1-0.15), -
+    double strain_rate = 0.5;      ///< nominal strain rate, 1/s (quasi-static: see docs/ice-laboratory.md)
+    double local_damping = 0.7;    ///< Cundall local damping (Potyondy & Cundall 2004 use 0.7), -
+    double dt = 0.0;               ///< s; 0 = dt_safety x critical
     // 0.35 of the power-iteration critical step is the step the laboratory was validated with
     // (0.5 of the earlier, 1.48x smaller Gershgorin bound); at 0.5 the rate-halving check of the
     // smallest prism moves sigma_c by 5.6 %, above the 5 % quasi-static criterion.
-    double dt_safety = 0.35;          ///< fraction of the critical step, -
-    double max_strain = 0.05;         ///< stop at this strain, -
-    double stop_fraction = 0.6;       ///< stop once the stress has fallen below this fraction of the peak, -
-    double sample_strain = 1e-5;      ///< sampling interval in strain, -
-    double fit_low = 0.1;             ///< E window: lower end, fraction of the peak stress
-    double fit_high = 0.4;            ///< E window: upper end, fraction of the peak stress
+    double dt_safety = 0.35;      ///< fraction of the critical step, -
+    double max_strain = 0.05;     ///< stop at this strain, -
+    double stop_fraction = 0.6;   ///< stop once the stress has fallen below this fraction of the peak, -
+    double sample_strain = 1e-5;  ///< sampling interval in strain, -
+    double fit_low = 0.1;         ///< E window: lower end, fraction of the peak stress
+    double fit_high = 0.4;        ///< E window: upper end, fraction of the peak stress
     std::string output_dir = "out/uniaxial_compression";
-    bool rate_check = true;           ///< rerun at half the rate and report the change (doubles the cost)
-    bool write_files = true;          ///< write stress_strain.csv, params.cfg and the plot
+    bool rate_check = true;   ///< rerun at half the rate and report the change (doubles the cost)
+    bool write_files = true;  ///< write stress_strain.csv, params.cfg and the plot
 
     template <class V>
     void describe(V& v) {
@@ -89,7 +89,8 @@ struct UniaxialCompression {
     if (p.fit_low >= p.fit_high)
       fail("fit_low = " + std::to_string(p.fit_low) + " must be below fit_high = " + std::to_string(p.fit_high));
     if (p.diameter > std::min(p.side, p.height) / 2)
-      fail("diameter = " + std::to_string(p.diameter) + " m leaves fewer than 2 spheres across the specimen; allowed "
+      fail("diameter = " + std::to_string(p.diameter) +
+           " m leaves fewer than 2 spheres across the specimen; allowed "
            "range (0, min(side, height) / 2]");
   }
 
@@ -119,9 +120,10 @@ struct UniaxialCompression {
     const double v = p.strain_rate * h0 / 2;  // each platen moves at half the approach speed
     // Start in the affine velocity field of the loading: +v at the bottom, -v at the top.
     const double zmid = 0.5 * (lo.z + hi.z);
-    add_specimen(sim, sp, m_ice, p.ice, p.packing.bond_tolerance,
-                 [&](const math::Vec3<double>& x) { return math::Vec3<double>{0, 0, -p.strain_rate * (x.z - zmid)}; });
-    const double plate = 3 * p.side;          // room for lateral expansion and debris
+    add_specimen(sim, sp, m_ice, p.ice, p.packing.bond_tolerance, [&](const math::Vec3<double>& x) {
+      return math::Vec3<double>{0, 0, -p.strain_rate * (x.z - zmid)};
+    });
+    const double plate = 3 * p.side;  // room for lateral expansion and debris
     auto bottom = geometry::rectangle_plane({0, 0, lo.z}, {0, 0, 1}, plate, plate);
     bottom.name = "bottom_platen";
     auto top = geometry::rectangle_plane({0, 0, hi.z}, {0, 0, -1}, plate, plate);
@@ -134,23 +136,23 @@ struct UniaxialCompression {
 
   /// Results of one test, SI.
   struct Result {
-    double youngs_modulus = 0;        ///< E from the platen approach, Pa
-    double fit_r2 = 0;                ///< R^2 of the E window
+    double youngs_modulus = 0;  ///< E from the platen approach, Pa
+    double fit_r2 = 0;          ///< R^2 of the E window
     std::size_t fit_points = 0;
-    double youngs_modulus_gauge = 0;  ///< E from the gauge strain, same stress window, Pa
-    double gauge_r2 = 0;              ///< R^2 of the gauge fit
-    double elastic_kinetic_ratio = 0; ///< max kinetic / elastic energy inside the E window (before breakage), -
-    double strength = 0;              ///< sigma_c, Pa
-    double strain_at_peak = 0;        ///< -
-    double max_kinetic_ratio = 0;     ///< max over samples up to the peak of kinetic / elastic energy, -
-    double kinetic_ratio_at_peak = 0; ///< -
-    double gauge_height = 0;          ///< H0, m
-    double packed_area = 0;           ///< cross-section of the spheres' extent (x by y), m^2; a^2 nominal
+    double youngs_modulus_gauge = 0;   ///< E from the gauge strain, same stress window, Pa
+    double gauge_r2 = 0;               ///< R^2 of the gauge fit
+    double elastic_kinetic_ratio = 0;  ///< max kinetic / elastic energy inside the E window (before breakage), -
+    double strength = 0;               ///< sigma_c, Pa
+    double strain_at_peak = 0;         ///< -
+    double max_kinetic_ratio = 0;      ///< max over samples up to the peak of kinetic / elastic energy, -
+    double kinetic_ratio_at_peak = 0;  ///< -
+    double gauge_height = 0;           ///< H0, m
+    double packed_area = 0;            ///< cross-section of the spheres' extent (x by y), m^2; a^2 nominal
     std::size_t particles = 0, bonds = 0, broken = 0;
     std::uint64_t steps = 0;
-    double dt = 0;                    ///< s
-    double wall_s = 0;                ///< run time, s
-    bool failed = false;              ///< the stress fell below stop_fraction of the peak
+    double dt = 0;        ///< s
+    double wall_s = 0;    ///< run time, s
+    bool failed = false;  ///< the stress fell below stop_fraction of the peak
   };
 
   /// Loads the specimen until it has failed (stress below stop_fraction x peak) or reached
@@ -257,7 +259,9 @@ struct UniaxialCompression {
           .series = {{dir / "stress_strain.csv", "strain", "stress", "platen strain", io::PlotStyle::lines},
                      {dir / "stress_strain.csv", "gauge_strain", "stress", "gauge strain", io::PlotStyle::lines},
                      {dir / "elastic_fit.csv", "strain", "stress", "E fit (platen)", io::PlotStyle::lines}},
-          .title = "uniaxial compression", .x_label = "strain [-]", .y_label = "stress [Pa]",
+          .title = "uniaxial compression",
+          .x_label = "strain [-]",
+          .y_label = "stress [Pa]",
           .png = dir / "stress_strain.png"});
     }
     return out;
@@ -270,7 +274,8 @@ struct UniaxialCompression {
     if (!p.rate_check) return {};
     Params q = p;
     q.strain_rate = p.strain_rate / 2;
-    return rerun_at_half_rate<UniaxialCompression, Config>(q, r, [](const Result& x) { return x.strength; }, log);
+    return rerun_at_half_rate<UniaxialCompression, Config>(
+        q, r, [](const Result& x) { return x.strength; }, log);
   }
 
   /// Prints E, sigma_c and the quasi-static check; returns 0 for a physical run (a positive
@@ -286,8 +291,7 @@ struct UniaxialCompression {
                   "%zu spheres, %llu steps of %.3g s, run time %.2f s%s\n",
                   r.youngs_modulus, p.fit_low, p.fit_high, r.fit_points, r.fit_r2, r.youngs_modulus_gauge, r.gauge_r2,
                   r.strength, r.strain_at_peak, r.broken, r.bonds, r.elastic_kinetic_ratio, r.max_kinetic_ratio,
-                  r.kinetic_ratio_at_peak, r.particles,
-                  static_cast<unsigned long long>(r.steps), r.dt, r.wall_s,
+                  r.kinetic_ratio_at_peak, r.particles, static_cast<unsigned long long>(r.steps), r.dt, r.wall_s,
                   r.failed ? "" : "\nwarning: the specimen did not fail before max_strain");
     os << buf;
     if (c.done) {
@@ -295,7 +299,8 @@ struct UniaxialCompression {
                     c.strength, 100 * c.strength_change, c.modulus, 100 * c.modulus_change);
       os << buf;
     }
-    const bool ok = (!c.done || std::abs(c.strength_change) < 0.05) && r.youngs_modulus > 0 && r.strength > 0 && r.failed && r.elastic_kinetic_ratio < 0.01;
+    const bool ok = (!c.done || std::abs(c.strength_change) < 0.05) && r.youngs_modulus > 0 && r.strength > 0 &&
+                    r.failed && r.elastic_kinetic_ratio < 0.01;
     return ok ? 0 : 1;
   }
 };

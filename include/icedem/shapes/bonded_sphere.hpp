@@ -26,8 +26,7 @@ struct BondedSphere {
     contact::ContactGeometry<T> geometry;
     math::Vec3<T> point;
   };
-  ICEDEM_HD static PairContact pair_contact(const math::Vec3<T>& xi, T ri, T mi, const math::Vec3<T>& xj, T rj,
-                                            T mj) {
+  ICEDEM_HD static PairContact pair_contact(const math::Vec3<T>& xi, T ri, T mi, const math::Vec3<T>& xj, T rj, T mj) {
     const math::Vec3<T> d = xj - xi;
     const T dist = math::norm(d);
     const math::Vec3<T> n = dist > T(0) ? d / dist : math::Vec3<T>{T(0), T(0), T(1)};

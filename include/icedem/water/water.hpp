@@ -17,11 +17,11 @@ namespace icedem {
 /// 41, 115: a damping zone whose rate rises smoothly reflects little of what enters it).
 template <class T>
 struct Sponge {
-  T width = T(0);                     ///< band width, m; 0 = no bands
-  T rate = T(0);                      ///< damping rate at the outer edge, 1/s
-  T x_lo = T(0), x_hi = T(0);         ///< the rectangle's sides along x, m
-  T y_lo = T(0), y_hi = T(0);         ///< the rectangle's sides along y, m
-  unsigned edges = 0;                 ///< bands present: 1 x_lo, 2 x_hi, 4 y_lo, 8 y_hi
+  T width = T(0);              ///< band width, m; 0 = no bands
+  T rate = T(0);               ///< damping rate at the outer edge, 1/s
+  T x_lo = T(0), x_hi = T(0);  ///< the rectangle's sides along x, m
+  T y_lo = T(0), y_hi = T(0);  ///< the rectangle's sides along y, m
+  unsigned edges = 0;          ///< bands present: 1 x_lo, 2 x_hi, 4 y_lo, 8 y_hi
 
   /// Damping rate at the point p, 1/s (zero outside every band).
   ICEDEM_HD T damping_rate(const math::Vec3<T>& p) const {
@@ -46,13 +46,13 @@ struct Sponge {
 template <class T>
 struct Water {
   bool enabled = false;
-  T level = T(0);                   ///< free-surface height, m
-  T density = T(1025);              ///< kg/m^3 (sea water; 999.8 fresh), REFERENCE.md
-  math::Vec3<T> current{};          ///< uniform current velocity, m/s
+  T level = T(0);           ///< free-surface height, m
+  T density = T(1025);      ///< kg/m^3 (sea water; 999.8 fresh), REFERENCE.md
+  math::Vec3<T> current{};  ///< uniform current velocity, m/s
   /// Form drag C_d: on the submerged projected area of a free sphere, and of a sheet element
   /// as far as it is exposed (the share of its bonds that have broken), -
   T drag_coefficient = T(0.5);
-  T moment_coefficient = T(0.01);   ///< C_m of the drag moment M = 1/2 rho C_m r^5 |w| w, -
+  T moment_coefficient = T(0.01);  ///< C_m of the drag moment M = 1/2 rho C_m r^5 |w| w, -
   /// Skin friction C_w on the wetted bottom of sheet elements, tau = 1/2 rho C_w |u| u on the
   /// horizontal velocity relative to the current (McPhee 1980; Lu, Zhang, Lubbad & Loset 2011:
   /// 0.003-0.006), -
@@ -116,9 +116,11 @@ ICEDEM_HD ICEDEM_INLINE WaterLoad<T> water_load(const Water<T>& w, T gravity, co
   const T full = T(4) / T(3) * math::pi<T> * r * r * r;
   const T frac = vol / full;
   const math::Vec3<T> u = v - w.current;
-  const math::Vec3<T> drag = u * (-T(0.5) * w.density * w.drag_coefficient * math::pi<T> * r * r * frac * math::norm(u));
+  const math::Vec3<T> drag =
+      u * (-T(0.5) * w.density * w.drag_coefficient * math::pi<T> * r * r * frac * math::norm(u));
   const T r2 = r * r;
-  const math::Vec3<T> moment = omega * (-T(0.5) * w.density * w.moment_coefficient * r2 * r2 * r * frac * math::norm(omega));
+  const math::Vec3<T> moment =
+      omega * (-T(0.5) * w.density * w.moment_coefficient * r2 * r2 * r * frac * math::norm(omega));
   return {drag + math::Vec3<T>{T(0), T(0), w.density * gravity * vol}, moment};
 }
 
