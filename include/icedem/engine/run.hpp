@@ -52,18 +52,27 @@ Verdict call_sample(P& probe, Sim& sim, const RunClock& clock) {
 }
 }  // namespace detail
 
-/// Runs sim from its current step to ceil(t_end / dt) steps. A probe has every() (its interval
-/// in simulated seconds; 0 = never sampled) and any of: start(sim, clock) before the first step,
-/// before_step(sim) before every step, sample(sim, clock) after each step that is a multiple of
-/// its interval (returning void or a Verdict), finish(sim, clock) at the end. Probes are called
-/// in the order given, so one that reads what an earlier one changed sees it.
+/// A probe's interval in steps: every_steps() where it counts in steps (a test paced in strain
+/// or travel), else its every() seconds at step dt.
+template <class P>
+std::uint64_t probe_steps(const P& probe, double dt) {
+  if constexpr (requires { probe.every_steps(); })
+    return std::uint64_t(probe.every_steps());
+  else
+    return interval_steps(double(probe.every()), dt);
+}
+
+/// Runs sim from its current step to step `last`. A probe has every() (its interval in
+/// simulated seconds; 0 = never sampled) or every_steps(), and any of: start(sim, clock) before
+/// the first step, before_step(sim) before every step, sample(sim, clock) after each step that
+/// is a multiple of its interval (returning void or a Verdict), finish(sim, clock) at the end.
+/// Probes are called in the order given, so one that reads what an earlier one changed sees it.
 template <class Sim, class... Probes>
-RunOutcome run_until(Sim& sim, double t_end, Probes&... probes) {
+RunOutcome run_to_step(Sim& sim, std::uint64_t last, Probes&... probes) {
   const double dt = double(sim.dt());
   RunOutcome out;
   out.first_step = sim.step_count();
-  const auto last = static_cast<std::uint64_t>(std::ceil(t_end / dt));
-  const std::uint64_t every[] = {interval_steps(double(probes.every()), dt)..., 0};
+  const std::uint64_t every[] = {probe_steps(probes, dt)..., 0};
   auto clock_of = [&](std::size_t k, std::uint64_t step) { return RunClock{step, out.first_step, last, every[k]}; };
   const auto t0 = std::chrono::steady_clock::now();
   {
@@ -108,6 +117,12 @@ RunOutcome run_until(Sim& sim, double t_end, Probes&... probes) {
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.simulated_s = double(sim.time()) - double(out.first_step) * dt;
   return out;
+}
+
+/// Runs sim from its current step to ceil(t_end / dt) steps (run_to_step).
+template <class Sim, class... Probes>
+RunOutcome run_until(Sim& sim, double t_end, Probes&... probes) {
+  return run_to_step(sim, static_cast<std::uint64_t>(std::ceil(t_end / double(sim.dt()))), probes...);
 }
 
 }  // namespace icedem

@@ -2,6 +2,7 @@
 // Probes made of a function: one called at an interval, one called before every step.
 #pragma once
 
+#include <cstdint>
 #include <utility>
 
 #include "icedem/engine/run.hpp"
@@ -22,6 +23,21 @@ struct Every {
 };
 template <class F>
 Every(double, F) -> Every<F>;
+
+/// Calls f(sim, clock) every `steps` steps (a test paced in strain or travel, whose interval
+/// in steps is fixed by its own rate); f may return a Verdict to stop the run.
+template <class F>
+struct EverySteps {
+  std::uint64_t steps;
+  F f;
+  std::uint64_t every_steps() const { return steps; }
+  template <class Sim>
+  auto sample(Sim& sim, const RunClock& clock) {
+    return f(sim, clock);
+  }
+};
+template <class F>
+EverySteps(std::uint64_t, F) -> EverySteps<F>;
 
 /// Calls f(sim) before every step (a drive or a current that follows a ramp).
 template <class F>

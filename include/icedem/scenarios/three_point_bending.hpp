@@ -14,12 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "icedem/engine/run.hpp"
 #include "icedem/engine/simulation.hpp"
 #include "icedem/geometry/generators.hpp"
 #include "icedem/geometry/mesh_tools.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/io/plot.hpp"
+#include "icedem/probes/basic.hpp"
 #include "icedem/scenarios/specimen.hpp"
 
 namespace icedem::scenarios {
@@ -283,30 +285,33 @@ struct ThreePointBending {
     std::vector<std::array<double, 8>> rows;
     double peak = 0, first_crack_force = 0;
     bool cracked = false;
-    for (std::uint64_t k = 1; k <= max_steps; ++k) {
-      sim.step();
-      if (k % sample_steps) continue;
-      const double u = v * double(sim.time());
-      const double d = (mean_z(sup) - mean_z(mid)) - lvdt0;
-      const double f_load = double(sim.wall_load(0).force.z);
-      const double f_sup = -double(sim.wall_load(1).force.z) - double(sim.wall_load(2).force.z);
-      const double f = 0.5 * (f_load + f_sup);
-      const auto e = sim.energies();
-      const double kin = double(e.kinetic_translation + e.kinetic_rotation), ela = double(e.bond + e.contact);
-      travel.push_back(u);
-      deflection.push_back(d);
-      force.push_back(f);
-      ratio.push_back(ela > 0 ? kin / ela : 0);
-      const std::size_t broken = sim.broken_bond_count();
-      rows.push_back({u, d, f, f_load, f_sup, kin, ela, double(broken)});
-      peak = std::max(peak, f);
-      if (!cracked) first_crack_force = std::max(first_crack_force, f);
-      cracked = cracked || broken > 0;
-      if (peak > 0 && f < p.stop_fraction * peak && broken > 0) {
-        out.failed = true;
-        break;
-      }
-    }
+    // Sampled every sample_steps steps (the test is paced in loader travel), stopped once the
+    // load has fallen below stop_fraction of its peak after bonds broke.
+    probes::EverySteps sampler{
+        sample_steps, [&](Sim&, const RunClock&) {
+          const double u = v * double(sim.time());
+          const double d = (mean_z(sup) - mean_z(mid)) - lvdt0;
+          const double f_load = double(sim.wall_load(0).force.z);
+          const double f_sup = -double(sim.wall_load(1).force.z) - double(sim.wall_load(2).force.z);
+          const double f = 0.5 * (f_load + f_sup);
+          const auto e = sim.energies();
+          const double kin = double(e.kinetic_translation + e.kinetic_rotation), ela = double(e.bond + e.contact);
+          travel.push_back(u);
+          deflection.push_back(d);
+          force.push_back(f);
+          ratio.push_back(ela > 0 ? kin / ela : 0);
+          const std::size_t broken = sim.broken_bond_count();
+          rows.push_back({u, d, f, f_load, f_sup, kin, ela, double(broken)});
+          peak = std::max(peak, f);
+          if (!cracked) first_crack_force = std::max(first_crack_force, f);
+          cracked = cracked || broken > 0;
+          if (peak > 0 && f < p.stop_fraction * peak && broken > 0) {
+            out.failed = true;
+            return Verdict::stop;
+          }
+          return Verdict::go_on;
+        }};
+    run_to_step(sim, max_steps, sampler);
     out.steps = sim.step_count();
     out.broken = sim.broken_bond_count();
     const fs::path dir = p.output_dir;

@@ -14,11 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "icedem/engine/run.hpp"
 #include "icedem/engine/simulation.hpp"
 #include "icedem/geometry/generators.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/io/plot.hpp"
+#include "icedem/probes/basic.hpp"
 #include "icedem/scenarios/specimen.hpp"
 
 namespace icedem::scenarios {
@@ -199,27 +201,30 @@ struct UniaxialCompression {
     std::vector<double> strain, stress, ratio, gauge;
     std::vector<std::array<double, 8>> rows;
     double peak = 0;
-    for (std::uint64_t k = 1; k <= max_steps; ++k) {
-      sim.step();
-      if (k % sample_steps) continue;
-      const double eps = rate * double(sim.time());
-      const auto fb = sim.wall_load(0).force, ft = sim.wall_load(1).force;
-      // The elements push the bottom platen down (-z) and the top one up (+z).
-      const double sig = 0.5 * (double(ft.z) - double(fb.z)) / area;
-      const auto e = sim.energies();
-      const double kin = double(e.kinetic_translation + e.kinetic_rotation), ela = double(e.bond + e.contact);
-      const double eg = 1 - (mean_z(upper) - mean_z(lower)) / gauge0;
-      strain.push_back(eps);
-      stress.push_back(sig);
-      gauge.push_back(eg);
-      ratio.push_back(ela > 0 ? kin / ela : 0);
-      rows.push_back({eps, sig, eg, -double(fb.z), double(ft.z), kin, ela, double(sim.broken_bond_count())});
-      peak = std::max(peak, sig);
-      if (peak > 0 && sig < p.stop_fraction * peak && sim.broken_bond_count() > 0) {
-        out.failed = true;
-        break;
-      }
-    }
+    // Sampled every sample_steps steps (the test is paced in strain), stopped once the
+    // load has fallen below stop_fraction of its peak after bonds broke.
+    probes::EverySteps sampler{
+        sample_steps, [&](Sim&, const RunClock&) {
+          const double eps = rate * double(sim.time());
+          const auto fb = sim.wall_load(0).force, ft = sim.wall_load(1).force;
+          // The elements push the bottom platen down (-z) and the top one up (+z).
+          const double sig = 0.5 * (double(ft.z) - double(fb.z)) / area;
+          const auto e = sim.energies();
+          const double kin = double(e.kinetic_translation + e.kinetic_rotation), ela = double(e.bond + e.contact);
+          const double eg = 1 - (mean_z(upper) - mean_z(lower)) / gauge0;
+          strain.push_back(eps);
+          stress.push_back(sig);
+          gauge.push_back(eg);
+          ratio.push_back(ela > 0 ? kin / ela : 0);
+          rows.push_back({eps, sig, eg, -double(fb.z), double(ft.z), kin, ela, double(sim.broken_bond_count())});
+          peak = std::max(peak, sig);
+          if (peak > 0 && sig < p.stop_fraction * peak && sim.broken_bond_count() > 0) {
+            out.failed = true;
+            return Verdict::stop;
+          }
+          return Verdict::go_on;
+        }};
+    run_to_step(sim, max_steps, sampler);
     out.steps = sim.step_count();
     out.broken = sim.broken_bond_count();
     const fs::path dir = p.output_dir;
