@@ -189,3 +189,23 @@ TEST_CASE("cone scenario: a run stopped by wall_limit and resumed writes the rec
   CHECK_THROWS_WITH_AS(Cone::build<Config>(none), doctest::Contains("frame_every = 0 when resuming"),
                        io::ParameterError);
 }
+
+TEST_CASE("Cone: a break at the rear boundary does not shorten the intact ice, one ahead of it does") {
+  // The rear boundary is the feed line of a fed sheet (fixed in the world) and the front of the
+  // driven rows otherwise (moving with the drift): break_frame, the break log's frame.
+  Cone::Params fed = small("icedem_cone_intact_rule");
+  fed.feed_length = 0.3;
+  const auto l = Cone::layout(fed);
+  const auto f = Cone::break_frame(fed);
+  CHECK(f.rear(0.0) == doctest::Approx(l.feed).scale(0));
+  CHECK(f.rear(0.1) == doctest::Approx(l.feed).scale(0));
+  CHECK_FALSE(Cone::shortens_intact_ice(f, 0.1, l.feed));
+  CHECK_FALSE(Cone::shortens_intact_ice(f, 0.1, l.feed + 0.5 * f.boundary_margin));
+  CHECK(Cone::shortens_intact_ice(f, 0.1, l.feed + 2 * f.boundary_margin));
+  Cone::Params driven = small("icedem_cone_intact_rule_driven");
+  const auto g = Cone::break_frame(driven);
+  const double t = 0.1, rear = g.rear(t);
+  CHECK(rear > Cone::layout(driven).feed);  // the driven rows have moved on with the ice
+  CHECK_FALSE(Cone::shortens_intact_ice(g, t, rear));
+  CHECK(Cone::shortens_intact_ice(g, t, rear + 2 * g.boundary_margin));
+}

@@ -514,6 +514,18 @@ struct LevelIceCone {
     f.boundary_margin = 2 * p.radius;
     return f;
   }
+  /// Whether a break at world x, time t, shortens the intact ice ahead of the cone: any break but
+  /// one at the rear boundary (within the break log's boundary margin of the feed line or of the
+  /// driven rows). There the flexible sheet meets the rigid reservoir or drive, which holds its
+  /// edge like a clamp, and bonds across that junction break under the sheet's flexure (seen in
+  /// the fed model-scale window case: 125 of 5323 breaks by t = 1.2 s, all within 0.02 m of the
+  /// feed line, none elsewhere more than 1.5 m from the cone). A crack there leaves the domain's
+  /// ice whole, pushed by the feed through contact: it does not make the sheet the cone meets any
+  /// shorter.
+  static bool shortens_intact_ice(const analysis::BreakLogFrame& frame, double t, double x) {
+    return x > frame.rear(t) + frame.boundary_margin;
+  }
+
   /// v / (K h) with K = 5, the middle of the design range: the time scale of the breaking cycles, s.
   static double nominal_breaking_period(const Params& p) { return 5 * p.thickness / p.drift_speed; }
 
@@ -661,10 +673,11 @@ struct LevelIceCone {
     Records records;
     // The farthest crack in the ice's frame (x - drift), m: the intact sheet ends there.
     double farthest = std::numeric_limits<double>::infinity();
+    const auto frame = break_frame(p);
     auto record_break = [&](const std::vector<double>& row) {
       breaks.row(row);
       records.breaks.push_back({row[0], row[1], row[2], row[3], int(row[4])});
-      farthest = std::min(farthest, row[1] - drift_distance(p, row[0]));
+      if (shortens_intact_ice(frame, row[0], row[1])) farthest = std::min(farthest, row[1] - drift_distance(p, row[0]));
     };
     // Intact length at time t: from the rear boundary to the farthest crack or the ice front.
     auto intact_length = [&](double t) {
