@@ -119,7 +119,7 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
     require_building("initialize");
     if (h_x_.empty()) throw std::invalid_argument("no elements were added");
     validate_settings(settings_);
-    build_pair_table();
+    const auto pair_table = build_pair_table();
     n_ = static_cast<Index>(h_x_.size());
     r_max_ = *std::max_element(h_r_.begin(), h_r_.end());
     if (settings_.skin == T(0)) settings_.skin = T(0.2) * r_max_;
@@ -131,7 +131,7 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
       inv_mass[k] = T(1) / mass[k];
       inv_inertia[k] = T(1) / Shape::moment_of_inertia(h_r_[k], rho);
     }
-    choose_time_step(mass, inv_inertia);
+    choose_time_step(mass, inv_inertia, pair_table);
 
     elements_.x = h_x_;
     elements_.v = h_v_;
@@ -391,16 +391,21 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
     if (!built_) throw std::logic_error("call initialize() before stepping");
   }
 
-  void build_pair_table() {
-    pair_table_ = contact::pair_table<Law, T>(materials_, overrides_);
+  /// The law constants of every material pair, uploaded; returns the host table the time step
+  /// is chosen from (no copy back from the backend).
+  std::vector<contact::PairMaterial<T>> build_pair_table() {
+    auto table = contact::pair_table<Law, T>(materials_, overrides_);
+    pair_table_ = table;
     n_materials_ = static_cast<unsigned>(materials_.size());
+    return table;
   }
 
-  void choose_time_step(const std::vector<T>& mass, const std::vector<T>& inv_inertia) {
+  void choose_time_step(const std::vector<T>& mass, const std::vector<T>& inv_inertia,
+                        const std::vector<contact::PairMaterial<T>>& pair_table) {
     std::vector<unsigned> wall_materials;
     for (const auto& w : wall_info_) wall_materials.push_back(w.material);
     const auto crit = detail::critical_step<Law, BondLaw, BondParams, T>({.materials = materials_,
-                                                                          .pair_table = detail::to_host(pair_table_),
+                                                                          .pair_table = pair_table,
                                                                           .element_material = h_mat_,
                                                                           .wall_material = wall_materials,
                                                                           .x = h_x_,

@@ -679,12 +679,12 @@ struct LevelIceCone {
       records.breaks.push_back({row[0], row[1], row[2], row[3], int(row[4])});
       if (shortens_intact_ice(frame, row[0], row[1])) farthest = std::min(farthest, row[1] - drift_distance(p, row[0]));
     };
-    // Intact length at time t: from the rear boundary to the farthest crack or the ice front.
+    // Intact length at time t: from the rear boundary (the break log's) to the farthest crack or
+    // the ice front.
     auto intact_length = [&](double t) {
       const double d = drift_distance(p, t);
-      const double rear = p.feed_length > 0 ? l.feed : l.feed + 4 * p.radius + d;
       const double front = std::min({l.front + d, -p.diameter / 2, farthest + d});
-      return std::max(0.0, front - rear);
+      return std::max(0.0, front - frame.rear(t));
     };
     auto record_load = [&](const std::vector<double>& row) {
       loads.row(row);
