@@ -10,7 +10,14 @@
 #       cases h = 0.15 m at 1.4 m/s and h = 0.2 m, when the first call ran out of time),
 #       profile (ncu per-kernel times of a few full-scale steps),
 #       study-compression, study-bending (size-effect study, the docs' D/L lists), slab,
-#       cuda-tests (CUDA backend against the Serial oracle; needs icedem_cuda_tests in TARGETS).
+#       cuda-tests (CUDA backend against the Serial oracle; needs icedem_cuda_tests in TARGETS),
+#       cone-window-SEED (bench/cases/cone_model_window.cfg, packing seed SEED), cone-full-SEED
+#       (bench/cases/cone_jz20_fullscale.cfg, packing read from .packing-cache/ when carried): both
+#       stop at a checkpoint before their limit and continue from it when run again on the machine,
+#       cone-study-hH (the study's thickness H alone, into cone_study_hH).
+# DEADLINE=S cuts every job's limit to end S s after the script's start (a device call's length).
+# PARALLEL=1 runs the jobs at once, each logging to its own file (small cases leave most of the
+# GPU idle; with MPS, when the machine has it, their kernels overlap).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${OUT:-out/gpu}
@@ -34,12 +41,29 @@ log "build $(( $(date +%s) - t0 )) s: $targets"
 ex=$build/examples
 cone_t=${CONE_T:-0.6}  # with the 0.5 s ramp from 5 mm, contact at 0.1 s
 
-for spec in "$@"; do
+if [ "${PARALLEL:-0}" = 1 ] && command -v nvidia-cuda-mps-control > /dev/null; then
+  nvidia-cuda-mps-control -d 2> /dev/null && log "MPS daemon started" || log "MPS not started"
+fi
+
+# A run folder with a checkpoint (an earlier call on this machine, stopped at its wall_limit)
+# is continued.
+resume() { [ -f "$runs/$1/checkpoint.bin" ] && echo resume=1; }
+run_job() {
+  local spec=$1 job limit s
   job=${spec%%:*}
   limit=${spec#*:}; [ "$limit" = "$spec" ] && limit=600
+  # DEADLINE (s after the script's start): no job runs past it, whatever the build took.
+  [ -n "${DEADLINE:-}" ] && limit=$(( limit < DEADLINE - ($(date +%s) - t0) ? limit : DEADLINE - ($(date +%s) - t0) ))
   log "$job (limit $limit s)"
   s=$(date +%s)
   case $job in
+    cone-window-*) timeout "$limit" $ex/level_ice_cone_cuda --config=bench/cases/cone_model_window.cfg \
+                 packing.seed=${job#cone-window-} wall_limit=$(( limit - 40 )) output_dir=$runs/$job $(resume $job) ;;
+    cone-full-*) timeout "$limit" $ex/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg \
+                 packing.seed=${job#cone-full-} wall_limit=$(( limit - 40 )) checkpoint_every=2 \
+                 packing.cache=.packing-cache output_dir=$runs/$job $(resume $job) ;;
+    cone-study-h*) timeout "$limit" $ex/cone_parameter_study_cuda --config=bench/cases/cone_study.cfg \
+                 thicknesses=${job#cone-study-h} output_dir=$runs/cone_study_h${job#cone-study-h} ;;
     cone-full) timeout "$limit" $ex/level_ice_cone_cuda --config=bench/cases/cone_jz20_fullscale.cfg t_end=$cone_t \
                  output_dir=$runs/cone_full ;;
     cone-model-default) timeout "$limit" $ex/level_ice_cone_cuda frame_every=0 output_dir=$runs/cone_model_default ;;
@@ -67,7 +91,17 @@ for spec in "$@"; do
     *) echo "unknown job $job" ;;
   esac
   log "$job: rc $? in $(( $(date +%s) - s )) s"
-  # Packed after every job: a call cut off at its limit still brings back what finished.
-  tar -czf "$out/results.tar.gz" -C out gpu-runs --exclude='*.vtu' --exclude='*.vtp' 2>/dev/null
+}
+pack() { tar -czf "$out/results.tar.gz" -C out gpu-runs --exclude='*.vtu' --exclude='*.vtp' --exclude='checkpoint.bin*' 2>/dev/null; }
+
+for spec in "$@"; do
+  if [ "${PARALLEL:-0}" = 1 ]; then
+    run_job "$spec" > "$runs/${spec%%:*}.log" 2>&1 &
+  else
+    run_job "$spec"
+    pack  # after every job: a call cut off at its limit still brings back what finished
+  fi
 done
+wait
+pack
 ls -la "$out"

@@ -4,6 +4,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "icedem/analysis/break_log.hpp"
@@ -99,4 +101,29 @@ TEST_CASE("break log: link distance and time must be positive") {
   f.link_time = 0;
   CHECK_THROWS_WITH_AS(icedem::analysis::crack_clusters(synthetic_log(), f), doctest::Contains("link_time"),
                        std::invalid_argument);
+}
+
+TEST_CASE("break log: cracks grown batch by batch are the cracks of the whole log, and the rearmost wide one") {
+  const auto log = synthetic_log();
+  const double wide = 0.5;  // wider than A (0.39 m in the world) and C (0.49 m), narrower than B's chord 1.09 m
+  icedem::analysis::CrackTracker grown(frame(), wide);
+  // Batches of the log's breaks by time, each in reverse order (the break log's scan is by bond
+  // index, not time): t < 1.2 s, < 2.5 s, the rest.
+  for (const auto& [lo, hi] : {std::pair{0.0, 1.2}, {1.2, 2.5}, {2.5, 10.0}}) {
+    std::vector<BreakRecord> batch;
+    for (auto r = log.rbegin(); r != log.rend(); ++r)
+      if (r->t >= lo && r->t < hi) batch.push_back(*r);
+    grown.add(batch);
+    if (hi == 1.2) CHECK(grown.rearmost() == std::numeric_limits<double>::infinity());               // A only: 0.39 m
+    if (hi == 2.5) CHECK(grown.rearmost() == doctest::Approx(-0.85 - 1.0).epsilon(1e-12).scale(0));  // B at t = 2 s
+  }
+  // C lies at x = -3 m but spans only 0.49 m: the rearmost wide crack is still B, x - drift = -0.85 - 1 m.
+  CHECK(grown.rearmost() == doctest::Approx(-1.85).epsilon(1e-12).scale(0));
+  const auto whole = icedem::analysis::crack_clusters(log, frame());
+  std::size_t roots = 0;
+  for (std::size_t k = 0; k < grown.size(); ++k) roots += grown.crack_of(k) == k;
+  CHECK(roots == whole.size());
+  CHECK(grown.size() == 20 + 41 + 15 + 1);  // the tensile breaks
+  std::vector<BreakRecord> late{{0.5, 0, 0, 0, 1}};
+  CHECK_THROWS_WITH_AS(grown.add(late), doctest::Contains("comes after"), std::invalid_argument);
 }

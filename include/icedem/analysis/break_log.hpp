@@ -12,6 +12,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "icedem/analysis/statistics.hpp"
@@ -58,6 +59,11 @@ namespace icedem::detail {
 struct DisjointSets {
   std::vector<std::size_t> parent;
   explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t{0}); }
+  /// A new item in a set of its own; returns its index.
+  std::size_t add() {
+    parent.push_back(parent.size());
+    return parent.size() - 1;
+  }
   std::size_t find(std::size_t a) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
@@ -73,33 +79,95 @@ struct DisjointSets {
 
 namespace icedem::analysis {
 
+/// Cracks grown while a run goes on. Tensile breaks come in batches (one per scan of the break
+/// log: any order within a batch, none earlier than the batches before), are linked by distance
+/// and time in the drifting ice (BreakLogFrame) and joined into cracks; each crack keeps its
+/// horizontal bounding box in the ice's frame as it grows. crack_clusters is this tracker fed the
+/// whole log at once, so a run's cracks and the summary's are one rule.
+class CrackTracker {
+ public:
+  /// min_extent: a crack counts for rearmost() once its bounding box's diagonal reaches it, m.
+  /// Throws std::invalid_argument for a link distance or time that is not positive.
+  explicit CrackTracker(BreakLogFrame frame, double min_extent = std::numeric_limits<double>::infinity())
+      : f_(std::move(frame)), min_extent_(min_extent) {
+    if (!(f_.link_distance > 0) || !(f_.link_time > 0))
+      throw std::invalid_argument("break log: link_distance and link_time must be in (0, inf), got " +
+                                  std::to_string(f_.link_distance) + " m and " + std::to_string(f_.link_time) + " s");
+  }
+
+  /// Adds one batch; its shear breaks are ignored. Throws std::invalid_argument for a break
+  /// earlier than a break of an earlier batch.
+  void add(std::vector<BreakRecord> batch) {
+    std::erase_if(batch, [](const BreakRecord& r) { return r.mode != 1; });
+    std::stable_sort(batch.begin(), batch.end(), [](const BreakRecord& p, const BreakRecord& q) { return p.t < q.t; });
+    if (!batch.empty() && !b_.empty() && batch.front().t < b_.back().t)
+      throw std::invalid_argument("break log: a break at t = " + std::to_string(batch.front().t) +
+                                  " s comes after one at t = " + std::to_string(b_.back().t) + " s");
+    const double d2 = f_.link_distance * f_.link_distance;
+    for (const auto& r : batch) {
+      const std::size_t k = sets_.add();
+      b_.push_back(r);
+      xi_.push_back(r.x - f_.drift(r.t));
+      box_.push_back({xi_[k], xi_[k], r.y, r.y});
+      while (r.t - b_[first_].t > f_.link_time) ++first_;
+      for (std::size_t j = first_; j < k; ++j) {
+        const double dx = xi_[k] - xi_[j], dy = r.y - b_[j].y;
+        if (dx * dx + dy * dy < d2) join(j, k);
+      }
+      const Box& c = box_[sets_.find(k)];
+      if (std::hypot(c.x_hi - c.x_lo, c.y_hi - c.y_lo) >= min_extent_) rearmost_ = std::min(rearmost_, c.x_lo);
+    }
+  }
+
+  std::size_t size() const { return b_.size(); }                    ///< tensile breaks so far
+  const BreakRecord& record(std::size_t k) const { return b_[k]; }  ///< in time order
+  double ice_x(std::size_t k) const { return xi_[k]; }              ///< x - drift at its time, m
+  /// The crack of break k: the index of its first break (the smallest of the crack's).
+  std::size_t crack_of(std::size_t k) { return sets_.find(k); }
+  /// The smallest ice-frame x (x - drift) reached by a crack whose bounding-box diagonal is at
+  /// least min_extent, m; +inf while there is none.
+  double rearmost() const { return rearmost_; }
+
+ private:
+  struct Box {
+    double x_lo, x_hi, y_lo, y_hi;
+  };
+  void join(std::size_t a, std::size_t b) {
+    a = sets_.find(a);
+    b = sets_.find(b);
+    if (a == b) return;
+    sets_.join(a, b);
+    Box& into = box_[std::min(a, b)];
+    const Box& from = box_[std::max(a, b)];
+    into = {std::min(into.x_lo, from.x_lo), std::max(into.x_hi, from.x_hi), std::min(into.y_lo, from.y_lo),
+            std::max(into.y_hi, from.y_hi)};
+  }
+  BreakLogFrame f_;
+  double min_extent_;
+  std::vector<BreakRecord> b_;
+  std::vector<double> xi_;
+  std::vector<Box> box_;  // valid at each crack's root
+  icedem::detail::DisjointSets sets_{0};
+  std::size_t first_ = 0;  // oldest break still within link_time of the newest
+  double rearmost_ = std::numeric_limits<double>::infinity();
+};
+
 /// The cracks of a break log, in order of their first break. Throws std::invalid_argument for
 /// a link distance or time that is not positive.
 inline std::vector<Crack> crack_clusters(const std::vector<BreakRecord>& log, const BreakLogFrame& f) {
-  if (!(f.link_distance > 0) || !(f.link_time > 0))
-    throw std::invalid_argument("crack_clusters: link_distance and link_time must be in (0, inf), got " +
-                                std::to_string(f.link_distance) + " m and " + std::to_string(f.link_time) + " s");
-  std::vector<BreakRecord> b;
-  for (const auto& r : log)
-    if (r.mode == 1) b.push_back(r);
-  std::stable_sort(b.begin(), b.end(), [](const BreakRecord& p, const BreakRecord& q) { return p.t < q.t; });
-  const std::size_t n = b.size();
+  CrackTracker tracker(f);
+  tracker.add(log);
+  const std::size_t n = tracker.size();
+  std::vector<BreakRecord> b(n);
   std::vector<double> xi(n);
-  for (std::size_t k = 0; k < n; ++k) xi[k] = b[k].x - f.drift(b[k].t);
-  icedem::detail::DisjointSets sets(n);
-  const double d2 = f.link_distance * f.link_distance;
-  std::size_t first = 0;  // oldest break still within link_time of break k
   for (std::size_t k = 0; k < n; ++k) {
-    while (b[k].t - b[first].t > f.link_time) ++first;
-    for (std::size_t j = first; j < k; ++j) {
-      const double dx = xi[k] - xi[j], dy = b[k].y - b[j].y;
-      if (dx * dx + dy * dy < d2) sets.join(j, k);
-    }
+    b[k] = tracker.record(k);
+    xi[k] = tracker.ice_x(k);
   }
   std::vector<std::vector<std::size_t>> members;
   std::vector<std::size_t> slot(n, n);
   for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t root = sets.find(k);
+    const std::size_t root = tracker.crack_of(k);
     if (slot[root] == n) {
       slot[root] = members.size();
       members.emplace_back();

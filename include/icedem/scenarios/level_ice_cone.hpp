@@ -448,9 +448,10 @@ struct LevelIceCone {
     /// ramp) plus a quarter of the rest: from steady_from to the end.
     analysis::LoadStatistics fx;
     double steady_from = 0;  ///< s
-    /// The same over the window: those samples while the intact ice between the farthest crack
-    /// and the rear boundary is at least 3 Lc long (a sheet cracked far out is no longer level
-    /// ice); empty (window_s = 0) when it never was, for at least 16 samples.
+    /// The same over the window: those samples while the intact ice between the rearmost crack
+    /// that spans the cone's diameter and the rear boundary is at least 3 Lc long (a sheet
+    /// cracked far out is no longer level ice); empty (window_s = 0) when it never was, for at
+    /// least 16 samples.
     analysis::LoadStatistics fx_window;
     double window_s = 0;    ///< length of the window, s (its samples need not be contiguous)
     double lc = 0;          ///< characteristic length of the ice, m
@@ -671,19 +672,26 @@ struct LevelIceCone {
                         {"t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "broken_bonds", "kinetic_energy", "intact_length"});
     io::CsvWriter breaks(dir / "breaks.csv", {"t", "x", "y", "z", "mode", "i", "j"});
     Records records;
-    // The farthest crack in the ice's frame (x - drift), m: the intact sheet ends there.
-    double farthest = std::numeric_limits<double>::infinity();
     const auto frame = break_frame(p);
+    // The cracks of the domain's ice as they grow (the break log's rule), and the breaks not yet
+    // given to them. A crack cuts the sheet once it spans the structure's waterline diameter: a
+    // shorter one cannot free a piece the structure must clear. Isolated breaks far out (flexural
+    // waves: 23 of them 2-4.5 m from the cone in the model window case by t = 1.5 s) damage the
+    // ice but leave it one sheet.
+    analysis::CrackTracker cracks(frame, p.diameter);
+    std::vector<analysis::BreakRecord> pending;
     auto record_break = [&](const std::vector<double>& row) {
       breaks.row(row);
       records.breaks.push_back({row[0], row[1], row[2], row[3], int(row[4])});
-      if (shortens_intact_ice(frame, row[0], row[1])) farthest = std::min(farthest, row[1] - drift_distance(p, row[0]));
+      if (shortens_intact_ice(frame, row[0], row[1])) pending.push_back(records.breaks.back());
     };
-    // Intact length at time t: from the rear boundary (the break log's) to the farthest crack or
-    // the ice front.
+    // Intact length at time t: from the rear boundary (the break log's) to the rearmost crack
+    // that cuts the sheet, or to the ice front.
     auto intact_length = [&](double t) {
+      cracks.add(std::move(pending));
+      pending.clear();
       const double d = drift_distance(p, t);
-      const double front = std::min({l.front + d, -p.diameter / 2, farthest + d});
+      const double front = std::min({l.front + d, -p.diameter / 2, cracks.rearmost() + d});
       return std::max(0.0, front - frame.rear(t));
     };
     auto record_load = [&](const std::vector<double>& row) {
