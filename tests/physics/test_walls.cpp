@@ -369,3 +369,32 @@ TEST_CASE("a moving wall's load is minus the contact force on the sphere, its mo
     CHECK(norm(sim.wall_load(w).force) == 0.0);
   }
 }
+
+TEST_CASE("a wall ramped from rest travels v t^2 / (2 tau), then v (t - tau / 2); its velocity is the derivative") {
+  // Kinematics of the ramp (WallMotion): speed factor t / tau during the ramp, 1 after it, for
+  // both translation and rotation about the travelling pivot.
+  const T tau = 0.5;
+  const icedem::WallMotion<T> m{
+      .velocity = {2, 0, 0}, .angular_velocity = {0, 0, 1}, .pivot = {1, 0, 0}, .ramp_time = tau};
+  CHECK(m.pivot_at(0.2).x == doctest::Approx(1 + 2 * 0.2 * 0.2 / (2 * tau)).epsilon(1e-15).scale(0));
+  CHECK(m.pivot_at(tau).x == doctest::Approx(1 + 2 * tau / 2).epsilon(1e-15).scale(0));
+  CHECK(m.pivot_at(2.0).x == doctest::Approx(1 + 2 * (2.0 - tau / 2)).epsilon(1e-15).scale(0));
+  CHECK(m.angular_velocity_at(0.25).z == doctest::Approx(0.5).epsilon(1e-15).scale(0));
+  // velocity_at is d/dt place (central differences, error O(h^2) = 1e-10 here), before and after
+  // the end of the ramp; the speed is continuous across it (the acceleration is not).
+  const V3 p0{1.3, 0.4, -0.2};
+  const T h = 1e-5;
+  for (const T t : {0.1, 0.3, 0.9}) {
+    const V3 fd = (m.place(p0, t + h) - m.place(p0, t - h)) / (2 * h);
+    const V3 v = m.velocity_at(m.place(p0, t), t);
+    CHECK(norm(fd - v) < 1e-8);
+  }
+  CHECK(norm(m.velocity_at(p0, tau * (1 - 1e-12)) - m.velocity_at(p0, tau)) < 1e-10);
+  // Without a ramp: the motion of before, p = pivot + v t + R(w t)(p0 - pivot), to the bit.
+  icedem::WallMotion<T> at_once = m;
+  at_once.ramp_time = 0;
+  const T t = 0.7;
+  const V3 expected = m.pivot + m.velocity * t + icedem::math::rotate(p0 - m.pivot, m.angular_velocity * t);
+  CHECK(at_once.place(p0, t).x == expected.x);
+  CHECK(at_once.place(p0, t).y == expected.y);
+}

@@ -96,7 +96,7 @@ struct WallPass {
       const auto pc = Shape::wall_contact(x, r, m, cp.point);
       const math::Vec3<T> arm = pc.point - x;
       const contact::RelativeMotion<T> rel{motion.velocity_at(pc.point, time) - (v + math::cross(w, arm)),
-                                           motion.angular_velocity - w};
+                                           motion.angular_velocity_at(time) - w};
       const auto& pm = materials(e.material[i], walls.wall_material[wall]);
       const contact::ContactForce<T> cf = law(pm, pc.geometry, rel, walls.history[q], dt);
       walls.wall_force[q] = -cf.force;
