@@ -114,17 +114,14 @@ TEST_CASE("characteristic length and breaking frequency") {
                        std::invalid_argument);
 }
 
-TEST_CASE("elliptic integrals: AGM agrees with std::comp_ellint_1/2 and mpmath") {
+TEST_CASE("elliptic integrals: K and E against mpmath and their limits") {
   // mpmath 1.3: ellipk(0.75) = 2.15651564749964, ellipe(0.75) = 1.21105602756846 (parameter m = k^2).
-  double big_k = 0.0, big_e = 0.0;
-  icedem::detail::comp_ellint_agm(std::sin(an::deg(60.0)), big_k, big_e);
-  CHECK(big_k == doctest::Approx(2.15651564749964).epsilon(1e-13).scale(0));
-  CHECK(big_e == doctest::Approx(1.21105602756846).epsilon(1e-13).scale(0));
-  CHECK(icedem::detail::comp_ellint_k(std::sin(an::deg(60.0))) == doctest::Approx(big_k).epsilon(1e-14).scale(0));
-  CHECK(icedem::detail::comp_ellint_e(std::sin(an::deg(60.0))) == doctest::Approx(big_e).epsilon(1e-14).scale(0));
-  icedem::detail::comp_ellint_agm(0.0, big_k, big_e);
-  CHECK(big_k == doctest::Approx(icedem::math::pi<double> / 2).epsilon(1e-15).scale(0));
-  CHECK(big_e == doctest::Approx(icedem::math::pi<double> / 2).epsilon(1e-15).scale(0));
+  const double k = std::sin(an::deg(60.0));
+  CHECK(icedem::detail::comp_ellint_k(k) == doctest::Approx(2.15651564749964).epsilon(1e-13).scale(0));
+  CHECK(icedem::detail::comp_ellint_e(k) == doctest::Approx(1.21105602756846).epsilon(1e-13).scale(0));
+  // K(0) = E(0) = pi / 2 (Abramowitz & Stegun 1964, 17.3.11-12).
+  CHECK(icedem::detail::comp_ellint_k(0.0) == doctest::Approx(icedem::math::pi<double> / 2).epsilon(1e-15).scale(0));
+  CHECK(icedem::detail::comp_ellint_e(0.0) == doctest::Approx(icedem::math::pi<double> / 2).epsilon(1e-15).scale(0));
 }
 
 TEST_CASE("Ralston cone against an independent hand computation") {

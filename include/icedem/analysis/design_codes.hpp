@@ -7,7 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <version>
+#include <boost/math/special_functions/ellint_1.hpp>
+#include <boost/math/special_functions/ellint_2.hpp>
 
 #include "icedem/math/constants.hpp"
 
@@ -37,46 +38,12 @@ inline void design_require(bool ok, const char* where, const char* param, const 
   throw std::invalid_argument(msg.str());
 }
 
-/// Complete elliptic integrals K(k) and E(k) of modulus k in [0, 1) by the arithmetic-geometric
-/// mean (Abramowitz & Stegun 1964, 17.6.1-17.6.4): K = pi / (2 AGM(1, k')), E = K (1 - sum 2^(n-1) c_n^2).
-/// Used where the C++17 special functions are missing (libc++) and to cross-check them in tests.
-inline void comp_ellint_agm(double k, double& big_k, double& big_e) {
-  double a = 1.0, b = std::sqrt((1.0 - k) * (1.0 + k)), c = k;
-  double sum = 0.5 * c * c;  // n = 0 term, 2^-1 c_0^2
-  double weight = 0.5;
-  for (int it = 0; it < 64 && std::fabs(c) > 1e-17 * a; ++it) {
-    const double an = 0.5 * (a + b);
-    c = 0.5 * (a - b);
-    b = std::sqrt(a * b);
-    a = an;
-    weight *= 2.0;
-    sum += weight * c * c;
-  }
-  big_k = math::pi<double> / (2.0 * a);
-  big_e = big_k * (1.0 - sum);
-}
+/// Complete elliptic integral of the first kind K(k), modulus k in [0, 1) (Boost.Math, by
+/// Carlson's symmetric forms: the same value with every standard library).
+inline double comp_ellint_k(double k) { return boost::math::ellint_1(k); }
 
-/// Complete elliptic integral of the first kind K(k), modulus k.
-inline double comp_ellint_k(double k) {
-#if defined(__cpp_lib_math_special_functions)
-  return std::comp_ellint_1(k);
-#else
-  double big_k = 0.0, big_e = 0.0;
-  comp_ellint_agm(k, big_k, big_e);
-  return big_k;
-#endif
-}
-
-/// Complete elliptic integral of the second kind E(k), modulus k.
-inline double comp_ellint_e(double k) {
-#if defined(__cpp_lib_math_special_functions)
-  return std::comp_ellint_2(k);
-#else
-  double big_k = 0.0, big_e = 0.0;
-  comp_ellint_agm(k, big_k, big_e);
-  return big_e;
-#endif
-}
+/// Complete elliptic integral of the second kind E(k), modulus k in [0, 1) (Boost.Math).
+inline double comp_ellint_e(double k) { return boost::math::ellint_2(k); }
 
 }  // namespace icedem::detail
 

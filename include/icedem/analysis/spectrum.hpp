@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include <unsupported/Eigen/FFT>
+
 #include "icedem/math/constants.hpp"
 
 namespace icedem::analysis {
@@ -80,77 +82,63 @@ inline void spectrum_require(bool ok, const char* where, const char* param, cons
   throw std::invalid_argument(msg.str());
 }
 
-/// True when n is a power of two (n >= 1).
-inline bool is_power_of_two(std::size_t n) { return n != 0 && (n & (n - 1)) == 0; }
-
-/// In-place iterative radix-2 Cooley-Tukey transform; a.size() must be a power of two.
-/// sign = -1 gives the forward DFT X_k = sum x_n exp(-2 pi i k n / N), +1 the unscaled inverse.
-inline void fft_radix2(std::vector<std::complex<double>>& a, int sign) {
-  const std::size_t n = a.size();
-  // Bit-reversal permutation, so the butterflies below can run in place.
-  for (std::size_t i = 1, j = 0; i < n; ++i) {
-    std::size_t bit = n >> 1;
-    for (; j & bit; bit >>= 1) j ^= bit;
-    j ^= bit;
-    if (i < j) std::swap(a[i], a[j]);
-  }
-  for (std::size_t len = 2; len <= n; len <<= 1) {
-    const std::size_t half = len / 2;
-    // Twiddles from cos/sin per index rather than by repeated multiplication: the recurrence
-    // accumulates O(n) rounding error, the direct evaluation only O(1) per factor.
-    const double step = sign * 2.0 * math::pi<double> / static_cast<double>(len);
-    for (std::size_t k = 0; k < half; ++k) {
-      const double angle = step * static_cast<double>(k);
-      const std::complex<double> w(std::cos(angle), std::sin(angle));
-      for (std::size_t start = 0; start < n; start += len) {
-        const std::complex<double> u = a[start + k];
-        const std::complex<double> v = a[start + k + half] * w;
-        a[start + k] = u + v;
-        a[start + k + half] = u - v;
-      }
-    }
-  }
+/// The largest prime factor of n (n >= 1; 1 for n = 1).
+inline std::size_t largest_prime_factor(std::size_t n) {
+  std::size_t largest = 1;
+  for (std::size_t p = 2; p * p <= n; ++p)
+    for (; n % p == 0; n /= p) largest = p;
+  return n > 1 ? n : largest;
 }
 
-/// In-place DFT of any length by Bluestein's chirp-z algorithm (Bluestein 1970, IEEE Trans. Audio
-/// Electroacoust. 18(4)): X_k = conj(c_k) sum_n (x_n conj(c_n)) c_{k-n} with c_m = exp(i pi m^2 / N),
-/// a convolution evaluated with power-of-two radix-2 FFTs, so O(N log N) for prime N too.
-inline void fft_bluestein(std::vector<std::complex<double>>& a, int sign) {
+/// Forward DFT by Eigen's FFT module (kissfft: radix 2, 3, 4, 5 butterflies, O(N log N) when N
+/// has only small prime factors), unscaled.
+inline void fft_eigen(std::vector<std::complex<double>>& a) {
+  Eigen::FFT<double> engine;
+  std::vector<std::complex<double>> out;
+  engine.fwd(out, a);
+  a = std::move(out);
+}
+
+/// Forward DFT of any length by Bluestein's chirp-z algorithm (Bluestein 1970, IEEE Trans.
+/// Audio Electroacoust. 18(4)): X_k = conj(c_k) sum_n (x_n conj(c_n)) c_{k-n} with
+/// c_m = exp(i pi m^2 / N), a convolution of power-of-two length evaluated with Eigen's FFT.
+/// kissfft treats a prime factor p by an O(p^2) butterfly, so a record of prime length needs this.
+inline void fft_bluestein(std::vector<std::complex<double>>& a) {
   const std::size_t n = a.size();
   std::size_t m = 1;
   while (m < 2 * n - 1) m <<= 1;
-  // Chirp exp(sign i pi k^2 / n). k^2 is reduced modulo 2n in integers first: the phase is periodic
+  // Chirp exp(-i pi k^2 / n). k^2 is reduced modulo 2n in integers first: the phase is periodic
   // in 2n, and reducing before the floating-point multiply keeps the angle accurate for large k.
   std::vector<std::complex<double>> chirp(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t k2 = (k * k) % (2 * n);
-    const double angle = sign * math::pi<double> * static_cast<double>(k2) / static_cast<double>(n);
+    const double angle = -math::pi<double> * static_cast<double>(k2) / static_cast<double>(n);
     chirp[k] = std::complex<double>(std::cos(angle), std::sin(angle));
   }
-  std::vector<std::complex<double>> u(m), v(m);
+  std::vector<std::complex<double>> u(m), v(m), uf, vf;
   for (std::size_t k = 0; k < n; ++k) u[k] = a[k] * chirp[k];
   v[0] = std::conj(chirp[0]);
   for (std::size_t k = 1; k < n; ++k) v[k] = v[m - k] = std::conj(chirp[k]);
-  fft_radix2(u, -1);
-  fft_radix2(v, -1);
-  for (std::size_t k = 0; k < m; ++k) u[k] *= v[k];
-  fft_radix2(u, +1);
-  const double scale = 1.0 / static_cast<double>(m);
-  for (std::size_t k = 0; k < n; ++k) a[k] = u[k] * scale * chirp[k];
+  Eigen::FFT<double> engine;
+  engine.fwd(uf, u);
+  engine.fwd(vf, v);
+  for (std::size_t k = 0; k < m; ++k) uf[k] *= vf[k];
+  engine.inv(u, uf);  // scaled by 1 / m
+  for (std::size_t k = 0; k < n; ++k) a[k] = u[k] * chirp[k];
 }
 
 }  // namespace icedem::detail
 
 namespace icedem::analysis {
 
-/// In-place forward DFT, X_k = sum_{n} x_n exp(-2 pi i k n / N), of any length N (unscaled).
-/// Radix-2 for powers of two, Bluestein otherwise; both O(N log N).
+/// In-place forward DFT, X_k = sum_{n} x_n exp(-2 pi i k n / N), of any length N (unscaled),
+/// O(N log N): Eigen's FFT when N's prime factors are at most 5, Bluestein's chirp-z on it otherwise.
 inline void fft(std::vector<std::complex<double>>& a) {
   if (a.size() <= 1) return;
-  if (detail::is_power_of_two(a.size())) {
-    detail::fft_radix2(a, -1);
+  if (detail::largest_prime_factor(a.size()) <= 5) {
+    detail::fft_eigen(a);
   } else {
-    detail::fft_bluestein(a, -1);
+    detail::fft_bluestein(a);
   }
 }
 
