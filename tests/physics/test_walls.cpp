@@ -3,6 +3,7 @@
 // and the load a moving wall reports (Newton's third law, moment about the pivot).
 #include "support/doctest_config.hpp"
 
+#include "icedem/geometry/hull.hpp"
 #include "icedem/icedem.hpp"
 
 #include <algorithm>
@@ -397,4 +398,98 @@ TEST_CASE("a wall ramped from rest travels v t^2 / (2 tau), then v (t - tau / 2)
   const V3 expected = m.pivot + m.velocity * t + icedem::math::rotate(p0 - m.pivot, m.angular_velocity * t);
   CHECK(at_once.place(p0, t).x == expected.x);
   CHECK(at_once.place(p0, t).y == expected.y);
+}
+
+TEST_CASE("a wall's triangle grid gives the candidate rows of a scan of all its triangles, in the same order") {
+  // WallScan with each wall's grid (engine/wall_grid.hpp) against the same scan with the grid
+  // switched off, for random points and reaches about a model ship hull of 13k triangles and a
+  // cone, both moving, turning and ramping: the rows must agree in content and order.
+  using icedem::detail::WallScan;
+  namespace geo = icedem::geometry;
+  std::vector<TriangleMesh> meshes{geo::ship_hull(geo::HullParams::model()), geo::ice_cone({.waterline_diameter = 0.5,
+                                                                                            .cone_bottom_z = -0.3,
+                                                                                            .neck_diameter = 0.25,
+                                                                                            .pile_diameter = 0.2,
+                                                                                            .z_bottom = -1,
+                                                                                            .z_top = 1,
+                                                                                            .n_segments = 96})};
+  std::vector<icedem::Triangle<T>> reference;
+  std::vector<unsigned> first{0};
+  for (const auto& m : meshes) {
+    for (const auto& t : m.triangles) {
+      const auto& a = m.vertices[t[0]];
+      const auto& b = m.vertices[t[1]];
+      const auto& c = m.vertices[t[2]];
+      reference.push_back({{a.x, a.y, a.z}, {b.x, b.y, b.z}, {c.x, c.y, c.z}});
+    }
+    first.push_back(static_cast<unsigned>(reference.size()));
+  }
+  const std::vector<icedem::WallMotion<T>> motion{
+      {.velocity = {1.5, 0, 0}, .angular_velocity = {0.02, 0.05, 0.3}, .pivot = {0.2, 0, 0}, .ramp_time = 0.5},
+      {.velocity = {0, 0.3, 0}, .angular_velocity = {0, 0, 0.7}, .pivot = {0, 0, 0}}};
+  const T time = 0.37, skin = 0.004, r_max = 0.02;
+  std::vector<unsigned> wall_of;
+  for (unsigned w = 0; w < 2; ++w)
+    for (unsigned k = first[w]; k < first[w + 1]; ++k) wall_of.push_back(w);
+  std::vector<icedem::Triangle<T>> current(reference.size());
+  for (std::size_t k = 0; k < reference.size(); ++k) {
+    const auto& m = motion[wall_of[k]];
+    current[k] = {m.place(reference[k].a, time), m.place(reference[k].b, time), m.place(reference[k].c, time)};
+  }
+  std::vector<V3> box_lo(2, V3{1e9, 1e9, 1e9}), box_hi(2, V3{-1e9, -1e9, -1e9});
+  for (std::size_t k = 0; k < current.size(); ++k)
+    for (const V3& p : {current[k].a, current[k].b, current[k].c}) {
+      V3& lo = box_lo[wall_of[k]];
+      V3& hi = box_hi[wall_of[k]];
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+  const auto grids = icedem::detail::build_wall_grids(reference, first, r_max + skin);
+  REQUIRE(grids.info[0].dims[0] > 0);  // both walls have a grid: 13k and ~1k triangles
+  REQUIRE(grids.info[1].dims[0] > 0);
+  std::vector<icedem::detail::WallGridInfo<T>> none(2);  // dims 0: scan every triangle
+  // Points near the triangles (a random vertex plus up to 2 reaches in each axis), radii up to
+  // r_max and, for one point in ten, up to 3 r_max: beyond the grid's reach, the whole scan.
+  const std::size_t n = 20000;
+  std::vector<V3> x(n);
+  std::vector<T> radius(n);
+  std::vector<unsigned char> flags(n, 0);
+  std::uint64_t state = 12345;
+  auto uniform = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return T(state >> 11) * T(1.0 / 9007199254740992.0);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& t = current[static_cast<std::size_t>(uniform() * T(current.size())) % current.size()];
+    radius[i] = r_max * (i % 10 == 0 ? 3 * uniform() : uniform());
+    const T spread = 2 * (r_max + skin);
+    x[i] = t.a + V3{spread * (2 * uniform() - 1), spread * (2 * uniform() - 1), spread * (2 * uniform() - 1)};
+  }
+  auto scan = [&](const icedem::detail::WallGridInfo<T>* grid) {
+    return WallScan<T>{.x = x.data(),
+                       .radius = radius.data(),
+                       .flags = flags.data(),
+                       .triangles = current.data(),
+                       .wall_begin = first.data(),
+                       .box_lo = box_lo.data(),
+                       .box_hi = box_hi.data(),
+                       .motion = motion.data(),
+                       .grid = grid,
+                       .cell_begin = grids.cell_begin.data(),
+                       .cell_triangles = grids.cell_triangles.data(),
+                       .n_walls = 2,
+                       .skin = skin,
+                       .time = time};
+  };
+  const auto with_grid = scan(grids.info.data()), whole = scan(none.data());
+  std::size_t rows = 0, differing = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<unsigned> a, b;
+    with_grid(static_cast<icedem::Index>(i), [&](unsigned k) { a.push_back(k); });
+    whole(static_cast<icedem::Index>(i), [&](unsigned k) { b.push_back(k); });
+    rows += b.size();
+    differing += a != b;
+  }
+  CHECK(differing == 0);
+  CHECK(rows > n);  // most points are within reach of some triangles
 }

@@ -470,6 +470,10 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
     walls_.motion = motion;
     walls_.material = wmat;
     walls_.begin = begin;
+    const auto grids = detail::build_wall_grids(h_tri_, begin, r_max_ + settings_.skin);
+    walls_.grid = grids.info;
+    walls_.grid_cell_begin = grids.cell_begin;
+    walls_.grid_cell_triangles = grids.cell_triangles;
     walls_.offset.assign(n_ + 1, 0);
     place_walls();
   }
@@ -568,8 +572,13 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
                                    .wall_begin = detail::raw(walls_.begin),
                                    .box_lo = detail::raw(walls_.box_lo),
                                    .box_hi = detail::raw(walls_.box_hi),
+                                   .motion = detail::raw(walls_.motion),
+                                   .grid = detail::raw(walls_.grid),
+                                   .cell_begin = detail::raw(walls_.grid_cell_begin),
+                                   .cell_triangles = detail::raw(walls_.grid_cell_triangles),
                                    .n_walls = nw,
-                                   .skin = settings_.skin};
+                                   .skin = settings_.skin,
+                                   .time = time_};
     launch(n_, detail::CountWallCandidates<T>{scan, detail::raw(walls_.offset)});
     walls_.offset[n_] = 0;
     thrust::exclusive_scan(Backend::policy(), walls_.offset.begin(), walls_.offset.end(), walls_.offset.begin());

@@ -11,6 +11,7 @@
 
 #include "icedem/core/types.hpp"
 #include "icedem/engine/views.hpp"
+#include "icedem/engine/wall_grid.hpp"
 #include "icedem/engine/walls.hpp"
 #include "icedem/neighbor/pair_list.hpp"
 #include "icedem/water/water.hpp"
@@ -146,6 +147,8 @@ struct WallColumns {
   vec<Triangle<T>> reference, current;
   vec<unsigned> wall_of, material, begin;  // begin: triangle range of each wall
   vec<WallMotion<T>> motion;
+  vec<WallGridInfo<T>> grid;  // each wall's triangle grid (wall_grid.hpp)
+  vec<unsigned> grid_cell_begin, grid_cell_triangles;
   vec<V3> box_lo, box_hi;                // wall bounding boxes at the last rebuild
   vec<PairIndex> offset, old_offset;     // rows by element
   vec<unsigned> triangle, old_triangle;  // candidate triangle of each row

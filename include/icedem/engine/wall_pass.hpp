@@ -6,6 +6,7 @@
 #include "icedem/core/types.hpp"
 #include "icedem/engine/flags.hpp"
 #include "icedem/engine/views.hpp"
+#include "icedem/engine/wall_grid.hpp"
 #include "icedem/engine/walls.hpp"
 #include "icedem/shapes/triangle.hpp"
 
@@ -115,9 +116,16 @@ struct WallScan {
   const unsigned* wall_begin;   // triangle range of each wall
   const math::Vec3<T>* box_lo;  // wall bounding boxes at this rebuild
   const math::Vec3<T>* box_hi;
+  const WallMotion<T>* motion;  // to carry a point into a wall's own frame, where its grid is
+  const WallGridInfo<T>* grid;
+  const unsigned* cell_begin;
+  const unsigned* cell_triangles;
   unsigned n_walls;
   T skin;
+  T time;  // of this rebuild, s
 
+  /// Emits the triangles within reach of element i, wall by wall and in ascending order within
+  /// a wall: the same rows whether a wall's grid or its whole triangle range is scanned.
   template <class Emit>
   ICEDEM_HD void operator()(Index i, Emit&& emit) const {
     if (flags[i] & (dormant | retired)) return;
@@ -128,8 +136,18 @@ struct WallScan {
       if (p.x < lo.x - reach || p.y < lo.y - reach || p.z < lo.z - reach || p.x > hi.x + reach || p.y > hi.y + reach ||
           p.z > hi.z + reach)
         continue;
-      for (unsigned k = wall_begin[wl]; k < wall_begin[wl + 1]; ++k)
+      auto test = [&](unsigned k) {
         if (distance2(p, triangles[k]) < reach * reach) emit(k);
+      };
+      const WallGridInfo<T> g = grid[wl];
+      if (g.dims[0] > 0) {
+        const WallMotion<T> m = motion[wl];
+        // The point in the wall's frame at t = 0: the inverse of WallMotion::place.
+        const math::Vec3<T> q =
+            m.pivot + math::rotate(p - m.pivot_at(time), -(m.angular_velocity * m.travel_time(time)));
+        if (visit_grid_triangles(g, cell_begin, cell_triangles, q, reach, test)) continue;
+      }
+      for (unsigned k = wall_begin[wl]; k < wall_begin[wl + 1]; ++k) test(k);
     }
   }
 };
