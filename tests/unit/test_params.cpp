@@ -353,6 +353,11 @@ TEST_CASE("config-file errors name the file and line") {
   CHECK(error_of({"--config=/nonexistent/icedem.cfg"}) ==
         "cannot open config file \"/nonexistent/icedem.cfg\" (from command line argument 1)");
   CHECK(error_of({"--config"}) == "--config needs a file name (command line argument 1)");
+  // A directory or a device opens as a stream: it would read as an empty file, or never end.
+  const auto folder = std::filesystem::temp_directory_path();
+  CHECK(contains(error_of({"--config=" + folder.string()}), "is not a regular file"));
+  CHECK(
+      contains(error_of({"--config=/dev/zero"}), "\"/dev/zero\" (from command line argument 1) is not a regular file"));
 }
 
 TEST_CASE("every value is validated, defaults included; validate rechecks edits in code") {

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/stat.h>  // mkfifo
+
 #include "icedem/geometry/generators.hpp"
 #include "icedem/geometry/mesh_tools.hpp"
 #include "icedem/geometry/stl.hpp"
@@ -234,6 +236,13 @@ TEST_CASE("malformed STL files are refused naming the file and the line or trian
     const auto msg = read_error(path);
     CHECK(has(msg, path));
     CHECK(has(msg, "no such file"));
+  }
+  SUBCASE("not a regular file") {
+    // A named pipe would block the reader forever, a device never end.
+    const std::string fifo = dir.file("pipe.stl");
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+    CHECK(has(read_error(fifo), "not a regular file"));
+    CHECK(has(read_error("/dev/zero"), "not a regular file"));
   }
   SUBCASE("truncated binary") {
     // 480 triangles written, cut inside triangle 5: 84 + 5 * 50 + 20 bytes remain.

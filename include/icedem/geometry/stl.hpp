@@ -421,6 +421,8 @@ inline void finish_writing(std::ofstream& out, const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) detail::stl_fail(path, ec ? "cannot open: " + ec.message() : "cannot open: no such file");
   if (fs::is_directory(path, ec)) detail::stl_fail(path, "cannot open: it is a directory, expected an STL file");
+  // A named pipe or a device would block or never end.
+  if (!fs::is_regular_file(path, ec)) detail::stl_fail(path, "cannot open: not a regular file, expected an STL file");
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) detail::stl_fail(path, "cannot open for reading");
   const std::streamoff size = in.tellg();

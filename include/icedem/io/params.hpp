@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <initializer_list>
@@ -533,6 +534,12 @@ inline std::optional<std::string> config_value(std::string_view rest) {
 /// Reads one `key = value` file; a key set twice in one file is refused (one of the two is a mistake).
 inline void apply_config_file(const std::string& path, std::string_view from, const std::vector<Entry>& entries,
                               std::vector<std::string>& sources) {
+  // A directory or a device (/dev/zero, a pipe) opens as a stream too: it would read as an empty
+  // file, or never end.
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw ParameterError("config file \"" + path + "\"" + from_clause(from) +
+                         " is not a regular file (a directory, device or pipe); give a key = value file");
   std::ifstream in(path);
   if (!in) throw ParameterError("cannot open config file \"" + path + "\"" + from_clause(from));
   std::map<std::string, std::size_t> seen;
