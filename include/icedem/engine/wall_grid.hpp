@@ -63,7 +63,8 @@ WallGrids<T> build_wall_grids(const std::vector<Triangle<T>>& reference, const s
     double edge2 = 0;
     for (std::size_t k = first[w]; k < first[w + 1]; ++k) {
       const Triangle<T>& t = reference[k];
-      for (const auto& p : {t.a, t.b, t.c}) {
+      const math::Vec3<T> corners[3] = {t.a, t.b, t.c};
+      for (const math::Vec3<T>& p : corners) {
         lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
         hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
       }
