@@ -1,13 +1,19 @@
 // SPDX-License-Identifier: MIT
 // Checkpoints of a simulation: its state written and read back through io/archive.hpp (the
-// one user of the archive), refused when another model or a damaged file is offered.
+// one user of the archive), refused when another model, another run or a damaged file is offered.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
+#include "icedem/bonds/concepts.hpp"
 #include "icedem/engine/flags.hpp"
 #include "icedem/engine/state.hpp"
 #include "icedem/io/archive.hpp"
@@ -22,13 +28,17 @@ struct Checkpoint {
   /// on the backend that wrote it (host and CUDA share the layout: another backend continues
   /// within its round-off). The file is written beside `path` and renamed over it: a run killed
   /// while writing keeps its previous checkpoint.
+  /// `run` is stored beside the state for the program that continues it (what lives outside
+  /// the simulation: a scenario's parameters, see probes/checkpoints.hpp); restore() hands it
+  /// to its check_run. The archive's checksum covers it with the rest.
   template <class Sim>
-  static void save(const Sim& s, const std::filesystem::path& path) {
+  static void save(const Sim& s, const std::filesystem::path& path, std::string_view run = {}) {
     using T = typename Sim::T;
     s.require_initialized();
     io::ArchiveWriter a(path);
     a.value("scalar_bytes", static_cast<std::uint32_t>(sizeof(T)));
     a.value("fingerprint", fingerprint(s));
+    a.array("run", std::vector<char>(run.begin(), run.end()));
     a.value("step", s.step_);
     a.value("rebuilds", s.rebuilds_);
     a.value("time", s.time_);
@@ -70,12 +80,18 @@ struct Checkpoint {
 
   /// Continues from a checkpoint of save(): call after initialize() on a simulation
   /// built exactly as the one that wrote it (same elements, bonds, walls, materials, settings).
-  /// A checkpoint of another model (its fingerprint: element count, radii, masses, flags,
+  /// Refused before any state changes, with a message naming the file and what is wrong:
+  /// a file whose checksum, format version or structure is wrong (io::ArchiveReader); a
+  /// checkpoint of another model (its fingerprint: element count, radii, masses, flags,
   /// material ids and every pair's law constants, bond ends and bond parameters, wall triangles,
-  /// motions and materials, gravity, damping, water and skin, the time step) is refused before
-  /// any state changes, and so is a file whose lists do not fit together.
+  /// motions and materials, gravity, damping, water and skin, the time step); one whose `run`
+  /// check_run throws on (when given); and contents no run can produce: a time that is not
+  /// step x dt (the one invariant step() keeps), negative or not finite, a rebuild count or a
+  /// build time beyond the step, positions, velocities, forces or loads that are not finite,
+  /// lists that do not fit together, flags or bond breaks that no run could give.
   template <class Sim>
-  static void restore(Sim& s, const std::filesystem::path& path) {
+  static void restore(Sim& s, const std::filesystem::path& path,
+                      const std::function<void(std::string_view run)>& check_run = {}) {
     using T = typename Sim::T;
     using V3 = typename Sim::V3;
     using History = typename Sim::History;
@@ -87,6 +103,12 @@ struct Checkpoint {
       throw std::runtime_error(path.string() + " holds " + std::to_string(bytes * 8) +
                                "-bit scalars, this simulation uses " + std::to_string(sizeof(T) * 8));
     const auto fp = a.value<std::uint64_t>("fingerprint");
+    {
+      // The caller's check first: it names the parameters that differ, where the fingerprint
+      // can only say that something does.
+      const auto run = a.array<char>("run");
+      if (check_run) check_run(std::string_view(run.data(), run.size()));
+    }
     if (fp != fingerprint(s))
       throw std::runtime_error(path.string() +
                                " was written by another model (its fingerprint of elements, bonds, walls and "
@@ -121,9 +143,73 @@ struct Checkpoint {
     const std::int64_t nq = static_cast<std::int64_t>(wtri.size());
     auto whist = a.array<History>("wall_history", nq);
     auto wf = a.array<V3>("wall_force", nq), wm = a.array<V3>("wall_moment", nq), wt = a.array<V3>("wall_torque", nq);
+    a.finish();
+
+    auto bad = [&](const std::string& what) { throw std::runtime_error(path.string() + " is damaged: " + what); };
+    // The clocks: step() sets time = step x dt (in T, exactly), a rebuild at most once a step
+    // besides the one of initialize(), and the last rebuild's time is a time of the run.
+    auto num = [](auto x) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.17g", double(x));
+      return std::string(b);
+    };
+    if (!std::isfinite(time) || time < T(0)) bad("its time t = " + num(time) + " s is negative or not finite");
+    if (step >= 0xffffffffull)
+      bad("its step " + std::to_string(step) + " is beyond the 32-bit step numbers of bond breaks");
+    if (time != T(step) * s.dt_)
+      bad("its time t = " + num(time) + " s is not its step " + std::to_string(step) + " x dt " + num(s.dt_) +
+          " s = " + num(T(step) * s.dt_) + " s (the step count or the time was changed)");
+    if (rebuilds > step + 1)
+      bad(std::to_string(rebuilds) + " neighbour-list rebuilds in " + std::to_string(step) +
+          " steps (at most one a step)");
+    if (!std::isfinite(t_build) || t_build < T(0) || t_build > time)
+      bad("its last rebuild at t = " + num(t_build) + " s is not a time of the run (0 to " + num(time) + " s)");
+    if (!std::isfinite(current.x) || !std::isfinite(current.y) || !std::isfinite(current.z))
+      bad("its water current is not finite");
+    // Every vector and scalar of the state must be a number: a NaN or inf would spread through
+    // the neighbour search and the forces.
+    auto finite = [](const auto& q) {
+      if constexpr (requires { q.x; })
+        return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+      else
+        return std::isfinite(q);
+    };
+    auto all_finite = [&](const auto& values, const char* what, const char* of) {
+      for (std::size_t k = 0; k < values.size(); ++k)
+        if (!finite(values[k]))
+          bad(std::string(what) + " of " + of + " " + std::to_string(k) + " is not finite (NaN or inf)");
+    };
+    all_finite(x, "the position", "element");
+    all_finite(v, "the velocity", "element");
+    all_finite(w, "the angular velocity", "element");
+    all_finite(f, "the force", "element");
+    all_finite(t, "the torque", "element");
+    all_finite(f_ext, "the external force", "element");
+    all_finite(x_ref, "the reference position", "element");
+    all_finite(pf, "the force", "pair");
+    all_finite(pti, "the torque", "pair");
+    all_finite(pe, "the energy", "pair");
+    all_finite(bf, "the force", "bond");
+    all_finite(bti, "the torque", "bond");
+    all_finite(be, "the energy", "bond");
+    all_finite(wf, "the force", "wall contact");
+    all_finite(wm, "the moment", "wall contact");
+    all_finite(wt, "the torque", "wall contact");
+    // A bond is broken exactly when it has a break step, one of the steps taken; its break
+    // point is then a place.
+    for (std::int64_t b = 0; b < nb; ++b) {
+      const bool broken = bstep[b] != 0xffffffffu;
+      if (broken && (bstep[b] == 0 || bstep[b] > step))
+        bad("bond " + std::to_string(b) + " broke at step " + std::to_string(bstep[b]) + ", not one of steps 1 to " +
+            std::to_string(step));
+      if constexpr (requires { bstate[b].mode; })
+        if (broken != (bstate[b].mode != bonds::BreakMode::intact))
+          bad("bond " + std::to_string(b) +
+              (broken ? " has a break step but is intact" : " is broken without a break step"));
+      if (broken && !finite(bpoint[b])) bad("the break point of bond " + std::to_string(b) + " is not finite");
+    }
 
     // Lists that index the device arrays must be consistent before they reach a kernel.
-    auto bad = [&](const std::string& what) { throw std::runtime_error(path.string() + " is damaged: " + what); };
     if (poff.back() != PairIndex(np) || poffj.back() != PairIndex(np)) bad("pair rows do not end at the pair count");
     if (woff.back() != PairIndex(nq)) bad("wall-contact rows do not end at their count");
     for (std::int64_t q = 0; q < np; ++q)
@@ -252,3 +338,23 @@ struct Checkpoint {
 };
 
 }  // namespace icedem::detail
+
+namespace icedem {
+
+/// Saves sim's checkpoint (as Simulation::save_checkpoint) with `run` stored beside the state:
+/// what the program that writes it simulates outside the simulation (probes::Checkpoints stores
+/// a scenario's parameters there), covered by the file's checksum.
+template <class Sim>
+void save_checkpoint(const Sim& sim, const std::filesystem::path& path, std::string_view run) {
+  detail::Checkpoint::save(sim, path, run);
+}
+
+/// Continues sim from a checkpoint (as Simulation::restore_checkpoint), first handing the `run`
+/// stored by save_checkpoint to check_run, which throws to refuse it: before any state changes.
+template <class Sim>
+void restore_checkpoint(Sim& sim, const std::filesystem::path& path,
+                        const std::function<void(std::string_view run)>& check_run) {
+  detail::Checkpoint::restore(sim, path, check_run);
+}
+
+}  // namespace icedem

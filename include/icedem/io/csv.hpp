@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <optional>
 #include <span>
@@ -36,6 +37,31 @@ class CsvWriter {
   /// header. Column names must be non-empty, distinct, and free of commas, quotes and line breaks.
   /// Throws std::invalid_argument for bad columns, std::runtime_error if the file cannot be opened.
   CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, double flush_interval_s = 1.0)
+      : CsvWriter(path, std::move(columns), flush_interval_s, false) {}
+
+  /// A table continued from the rows kept of an earlier one (a resumed run's records up to its
+  /// checkpoint): writes the header and `rows` to `path.tmp`, closes it and renames it over
+  /// `path`, then appends further rows to `path`. A run killed at any moment thus leaves either
+  /// the old file or the new one whole at `path`, never a part of one. Throws as the
+  /// constructor, and std::runtime_error if the new file cannot be written or moved into place
+  /// (the old one is then left as it was).
+  [[nodiscard]] static CsvWriter rewrite(const std::filesystem::path& path, std::vector<std::string> columns,
+                                         const std::vector<std::vector<double>>& rows, double flush_interval_s = 1.0) {
+    const std::filesystem::path tmp = path.string() + ".tmp";
+    {
+      CsvWriter staged(tmp, columns, std::numeric_limits<double>::infinity(), false);
+      for (const auto& r : rows) staged.row(r);
+      staged.close();
+    }
+    std::filesystem::rename(tmp, path);
+    CsvWriter out(path, std::move(columns), flush_interval_s, true);
+    out.rows_ = rows.size();
+    return out;
+  }
+
+ private:
+  /// Opens path: truncated with the header written, or (append) to be continued after its rows.
+  CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, double flush_interval_s, bool append)
       : path_(path), columns_(std::move(columns)), flush_interval_s_(flush_interval_s) {
     if (columns_.empty()) throw std::invalid_argument("CsvWriter " + path_.string() + ": no columns");
     for (std::size_t i = 0; i < columns_.size(); ++i) {
@@ -50,8 +76,9 @@ class CsvWriter {
     if (!(flush_interval_s_ >= 0.0))
       throw std::invalid_argument("CsvWriter " + path_.string() + ": flush_interval_s must be >= 0 s");
     if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
-    out_.open(path_, std::ios::out | std::ios::trunc | std::ios::binary);
+    out_.open(path_, std::ios::out | (append ? std::ios::app : std::ios::trunc) | std::ios::binary);
     if (!out_) throw std::runtime_error("CsvWriter: cannot open " + path_.string() + " for writing");
+    if (append) return;
     std::string header;
     for (std::size_t i = 0; i < columns_.size(); ++i) {
       if (i > 0) header += ',';
@@ -62,6 +89,7 @@ class CsvWriter {
     flush();
   }
 
+ public:
   /// Appends one row; throws std::invalid_argument if the count differs from the header's.
   void row(std::initializer_list<double> values) { row(std::span<const double>(values.begin(), values.size())); }
   /// Appends one row; throws std::invalid_argument if the count differs from the header's.
@@ -100,6 +128,11 @@ class CsvWriter {
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 
  private:
+  /// Writes out the file and closes it; throws std::runtime_error if that failed.
+  void close() {
+    out_.close();
+    if (!out_) throw std::runtime_error("CsvWriter: writing " + path_.string() + " failed");
+  }
   void write_line(const std::string& s) {
     out_.write(s.data(), static_cast<std::streamsize>(s.size()));
     if (!out_) throw std::runtime_error("CsvWriter: writing " + path_.string() + " failed");

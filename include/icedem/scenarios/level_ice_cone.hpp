@@ -640,26 +640,37 @@ struct LevelIceCone {
     const fs::path checkpoint = dir / "checkpoint.bin";
     const Layout l = layout(p);
     const double lc = characteristic_length(p);
-    // A resumed run restores the simulation and reads back the records up to the checkpoint
-    // before it writes anything: a wrong checkpoint leaves the folder as it was.
+    // A resumed run restores the simulation (refusing a checkpoint written with other physics
+    // parameters, probes/checkpoints.hpp) and reads back the records up to the checkpoint, one
+    // load row per sample and one break row per broken bond, before it writes anything: a wrong
+    // checkpoint leaves the folder as it was. A fresh run removes an earlier run's checkpoint.
     std::vector<std::vector<double>> kept_loads, kept_breaks;
     if (p.resume) {
       if (!fs::exists(checkpoint))
         throw io::ParameterError("resume = 1: " + checkpoint.string() +
                                  " does not exist (a run with wall_limit or checkpoint_every writes it)");
       check_resume_params(p, dir / "params.cfg");
-      sim.restore_checkpoint(checkpoint);
+      probes::restore_checkpoint(sim, checkpoint, p, run_control,
+                                 "t_end, wall_limit, checkpoint_every, frame_every and output_dir");
       if (!(double(sim.time()) < p.t_end))
         throw io::ParameterError("resume = 1 with t_end = " + std::to_string(p.t_end) +
                                  " s: the checkpoint is at t = " + std::to_string(double(sim.time())) +
                                  " s; allowed range (" + std::to_string(double(sim.time())) + ", inf) s");
-      kept_loads = io::read_csv_rows_until(dir / "loads.csv", double(sim.time()));
-      kept_breaks = io::read_csv_rows_until(dir / "breaks.csv", double(sim.time()));
+      const auto samples = sim.step_count() / interval_steps(p.sample_every, double(sim.dt()));
+      kept_loads = probes::records_until(dir / "loads.csv", double(sim.time()), samples);
+      kept_breaks = probes::records_until(dir / "breaks.csv", double(sim.time()), sim.broken_bond_count());
+    } else {
+      probes::remove_stale_checkpoint(checkpoint, log);
     }
     fs::create_directories(dir);
     {
-      std::ofstream cfg(dir / "params.cfg");
-      io::write_config(cfg, p);
+      // Written beside and renamed over, as the records: a kill leaves a whole params.cfg.
+      const fs::path cfg = dir / "params.cfg", tmp = dir / "params.cfg.tmp";
+      std::ofstream os(tmp, std::ios::trunc);
+      io::write_config(os, p);
+      os.close();
+      if (!os) throw std::runtime_error("writing " + tmp.string() + " failed");
+      fs::rename(tmp, cfg);
     }
     log << "level ice on a cone: " << sim.size() << " spheres (" << sim.live_count()
         << " in the domain, the rest in its feed), " << sim.bond_count() << " bonds, " << p.packing.packing
@@ -668,9 +679,11 @@ struct LevelIceCone {
     if (p.resume)
       log << "resumed from " << checkpoint.string() << " at t = " << sim.time() << " s (step " << sim.step_count()
           << ")\n";
-    io::CsvWriter loads(dir / "loads.csv",
-                        {"t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "broken_bonds", "kinetic_energy", "intact_length"});
-    io::CsvWriter breaks(dir / "breaks.csv", {"t", "x", "y", "z", "mode", "i", "j"});
+    // The records start anew or from the rows kept, each file replaced whole (CsvWriter::rewrite).
+    auto loads = io::CsvWriter::rewrite(
+        dir / "loads.csv", {"t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "broken_bonds", "kinetic_energy", "intact_length"},
+        kept_loads);
+    auto breaks = io::CsvWriter::rewrite(dir / "breaks.csv", {"t", "x", "y", "z", "mode", "i", "j"}, kept_breaks);
     Records records;
     const auto frame = break_frame(p);
     // The cracks of the domain's ice as they grow (the break log's rule), and the breaks not yet
@@ -680,8 +693,7 @@ struct LevelIceCone {
     // ice but leave it one sheet.
     analysis::CrackTracker cracks(frame, p.diameter);
     std::vector<analysis::BreakRecord> pending;
-    auto record_break = [&](const std::vector<double>& row) {
-      breaks.row(row);
+    auto note_break = [&](const std::vector<double>& row) {
       records.breaks.push_back({row[0], row[1], row[2], row[3], int(row[4])});
       if (shortens_intact_ice(frame, row[0], row[1])) pending.push_back(records.breaks.back());
     };
@@ -694,14 +706,21 @@ struct LevelIceCone {
       const double front = std::min({l.front + d, -p.diameter / 2, cracks.rearmost() + d});
       return std::max(0.0, front - frame.rear(t));
     };
-    auto record_load = [&](const std::vector<double>& row) {
-      loads.row(row);
+    auto note_load = [&](const std::vector<double>& row) {
       records.t.push_back(row[0]);
       records.fx.push_back(row[1]);  // the ice drifts in +x and pushes the cone in +x
       records.intact.push_back(row[9]);
     };
-    for (const auto& row : kept_breaks) record_break(row);
-    for (const auto& row : kept_loads) record_load(row);
+    auto record_break = [&](const std::vector<double>& row) {
+      breaks.row(row);
+      note_break(row);
+    };
+    auto record_load = [&](const std::vector<double>& row) {
+      loads.row(row);
+      note_load(row);
+    };
+    for (const auto& row : kept_breaks) note_break(row);
+    for (const auto& row : kept_loads) note_load(row);
     const double dt = double(sim.dt());
     const T big = std::numeric_limits<T>::max();
     // The driven reservoir and the current follow the ramp; the ice between is pushed.
@@ -737,10 +756,12 @@ struct LevelIceCone {
                                     .seconds = p.sample_every,
                                     .checkpoint_every = p.checkpoint_every,
                                     .wall_limit = p.wall_limit,
-                                    .flush = [&] {
-                                      loads.flush();
-                                      breaks.flush();
-                                    }};
+                                    .flush =
+                                        [&] {
+                                          loads.flush();
+                                          breaks.flush();
+                                        },
+                                    .run = probes::physics_parameters(p, run_control)};
     probes::Frames frames(dir / "vtk", p.frame_every);
     const RunOutcome run = run_until(sim, p.t_end, drive, feed, break_probe, load_probe, progress, checkpoints, frames);
     loads.flush();
