@@ -10,6 +10,7 @@
 
 #include "icedem/icedem.hpp"
 #include "icedem/scenarios/level_ice_cone.hpp"
+#include "support/cone_case.hpp"
 
 namespace {
 
@@ -19,32 +20,8 @@ using Config = Policies<shapes::BondedSphere<double>, contact::HertzMindlin<doub
 using Cone = scenarios::LevelIceCone;
 using V3 = math::Vec3<double>;
 
-/// Every part of a step in one small case: bonds that break, contacts after breaking, a wall
-/// with friction history, water, driven rows whose speed and the current follow a start-up
-/// ramp (set between steps, as LevelIceCone::run does).
-Cone::Params small() {
-  Cone::Params p;
-  p.sheet_length = 0.3;
-  p.sheet_width = 0.25;
-  p.diameter = 0.2;
-  p.neck_diameter = 0.1;
-  p.gap = 0.005;
-  p.ramp_time = 0.05;
-  p.t_end = 0.15;
-  p.frame_every = 0;
-  return p;
-}
-
-/// Steps from the current step to `last`, the drive and the current on the ramp.
-template <class Sim>
-void advance(Sim& sim, const Cone::Params& p, std::uint64_t last) {
-  while (sim.step_count() < last) {
-    const double v = Cone::drift_speed_at(p, double(sim.time()) + double(sim.dt()));
-    sim.set_prescribed_velocity({v, 0, 0});
-    sim.set_water_current({v, 0, 0});
-    sim.step();
-  }
-}
+Cone::Params small() { return test::small_cone(); }
+using test::advance;
 
 std::filesystem::path temp(const std::string& name) { return std::filesystem::temp_directory_path() / name; }
 

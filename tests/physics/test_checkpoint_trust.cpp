@@ -20,6 +20,7 @@
 
 #include "icedem/icedem.hpp"
 #include "icedem/scenarios/level_ice_cone.hpp"
+#include "support/cone_case.hpp"
 
 namespace {
 
@@ -44,30 +45,14 @@ fs::path temp(const std::string& name) {
   return folder.path / name;
 }
 
-/// The small case of test_checkpoint.cpp: bonds break against the cone within 0.15 s.
+/// The small case of test_checkpoint.cpp, in a folder of its own.
 Cone::Params small(const std::string& dir = "icedem_trust") {
-  Cone::Params p;
-  p.sheet_length = 0.3;
-  p.sheet_width = 0.25;
-  p.diameter = 0.2;
-  p.neck_diameter = 0.1;
-  p.gap = 0.005;
-  p.ramp_time = 0.05;
-  p.t_end = 0.15;
-  p.frame_every = 0;
+  Cone::Params p = test::small_cone();
   p.output_dir = temp(dir).string();
   return p;
 }
 
-template <class Sim>
-void advance(Sim& sim, const Cone::Params& p, std::uint64_t last) {
-  while (sim.step_count() < last) {
-    const double v = Cone::drift_speed_at(p, double(sim.time()) + double(sim.dt()));
-    sim.set_prescribed_velocity({v, 0, 0});
-    sim.set_water_current({v, 0, 0});
-    sim.step();
-  }
-}
+using test::advance;
 
 std::vector<char> read_bytes(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);
