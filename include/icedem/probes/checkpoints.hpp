@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <ostream>
@@ -159,6 +160,46 @@ inline void remove_stale_checkpoint(const std::filesystem::path& path, std::ostr
   std::filesystem::remove(path.string() + ".tmp");
   if (std::filesystem::remove(path))
     log << "removed " << path.string() << " of an earlier run (this run starts afresh: resume = 0)\n";
+}
+
+/// Starts or resumes a scenario's run in folder `dir`, before any record is written. A resumed
+/// run (`resume`) restores sim from dir/checkpoint.bin, refusing (io::ParameterError) a missing
+/// checkpoint, parameters other than those of the run that wrote it (its params.cfg and the
+/// checkpoint's own copy: check_resume_params, restore_checkpoint) and a t_end not after it;
+/// the caller then reads its records back (records_until) before it writes anything, so that a
+/// wrong resume leaves the folder as it was. A fresh run removes an earlier run's checkpoint.
+/// `allowed` names the keys for which run_control is true, for the messages.
+template <class Sim, class Params, class RunControl>
+void start_or_resume(Sim& sim, const Params& p, const std::filesystem::path& dir, bool resume, double t_end,
+                     RunControl run_control, const std::string& allowed, std::ostream& log) {
+  namespace fs = std::filesystem;
+  const fs::path checkpoint = dir / "checkpoint.bin";
+  if (!resume) {
+    remove_stale_checkpoint(checkpoint, log);
+    return;
+  }
+  if (!fs::exists(checkpoint))
+    throw io::ParameterError("resume = 1: " + checkpoint.string() +
+                             " does not exist (a run with wall_limit or checkpoint_every writes it)");
+  check_resume_params(p, dir / "params.cfg", run_control, allowed);
+  restore_checkpoint(sim, checkpoint, p, run_control, allowed);
+  if (!(double(sim.time()) < t_end))
+    throw io::ParameterError("resume = 1 with t_end = " + std::to_string(t_end) +
+                             " s: the checkpoint is at t = " + std::to_string(double(sim.time())) +
+                             " s; allowed range (" + std::to_string(double(sim.time())) + ", inf) s");
+}
+
+/// Writes p into dir/params.cfg (making dir), beside and renamed over: a kill leaves a whole one.
+template <class Params>
+void write_params(const std::filesystem::path& dir, const Params& p) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  const fs::path cfg = dir / "params.cfg", tmp = dir / "params.cfg.tmp";
+  std::ofstream os(tmp, std::ios::trunc);
+  io::write_config(os, p);
+  os.close();
+  if (!os) throw std::runtime_error("writing " + tmp.string() + " failed");
+  fs::rename(tmp, cfg);
 }
 
 /// The rows of a records table that a checkpoint at time t saw (io::read_csv_rows_until), refused

@@ -35,6 +35,7 @@
 #include "icedem/probes/progress.hpp"
 #include "icedem/scenarios/floating_sheet.hpp"
 #include "icedem/scenarios/ice_sheet.hpp"
+#include "icedem/scenarios/level_ice.hpp"
 
 namespace icedem::scenarios {
 
@@ -50,42 +51,13 @@ struct LevelIceCone {
   /// Every parameter with default, unit and range (io/params.hpp). The defaults are sized for
   /// the README's main job: a model-scale sheet that breaks against the cone within a few
   /// minutes on 2 CPU cores. Full-scale JZ20-2-like values: bench/cases/cone_jz20_fullscale.cfg.
-  struct Params {
-    // ice sheet
-    double thickness = 0.15;     ///< m
-    double sheet_length = 1.2;   ///< length of the domain's ice along the drift at the start, m
-    double sheet_width = 1.0;    ///< m
-    double radius = 0.02;        ///< mean sphere radius, m (D/h = 0.267: 4 HCP layers' worth)
-    double ice_density = 910.0;  ///< kg/m^3 (the sheet's mass per area is rho_i h)
-    /// Random dense packing (isotropic: no lattice rows to cleave along), bonds across gaps up to
-    /// 0.7 of the smaller radius; tests/physics/test_isotropic_ice.cpp.
-    PackingParams packing = sheet_packing();
-    // Bonds of model ice calibrated in the virtual laboratory for that packing at D/h = 0.267,
-    // sigma_f at the beams' first crack (the strength a floating strip supports: test_plate.cpp):
-    //   ice_calibration youngs_modulus=83.3e6 compressive_strength=166.7e3 flexural_strength=50e3 d_over_l=0.26667
-    //     strength_from=first_crack packing.packing=random packing.bond_tolerance=0.7 packing.max_sweeps=200
-    // (Froude-scaled Bohai ice: E/sigma_f = 1667, sigma_c/sigma_f = 3.33; docs/ice-laboratory.md).
-    double bond_modulus = 127.20e6;     ///< parallel-bond modulus E_b, Pa
-    double stiffness_ratio = 2.5;       ///< kn / ks
-    double radius_multiplier = 1.0;     ///< bond radius / sphere radius
-    double tensile_strength = 77.51e3;  ///< bond tensile strength, Pa
-    double shear_strength = 163.2e3;    ///< bond shear strength, Pa
-    /// Bond dashpots, critical damping ratios of a bonded pair's modes (bonds/parallel_bond.hpp).
-    /// Stiffness-proportional, they damp a mode of frequency w by about zeta w / w_pair: 0.05
-    /// gives the lattice's top mode (6.4 kHz for the default ice) a ratio of 0.36, so vibrations
-    /// at the scale of one sphere, which the sheet's discreteness makes and real ice has not,
-    /// die within a few periods, while flexural waves (near 1 Hz: 1e-5) keep their energy. The
-    /// step shrinks to 0.7 of the undamped one. Main job, one run each: undamped, mean load 0.12
-    /// of ISO 19906 and 65 % of the bonds broken; 0.05, 0.17 and 61 %; 0.1, 0.18 and 59 %
-    /// (docs/cone/README.md).
-    double damping_normal = 0.05;
-    double damping_shear = 0.05;
-    double damping_twist = 0.05;
-    double damping_bending = 0.05;
-    double ice_friction = 0.1;     ///< ice-ice, -
-    double ice_restitution = 0.3;  ///< -
-    double drift_speed = 0.5;      ///< m/s
-    double gap = 0.005;            ///< sheet front to cone face at the sheet bottom, m
+  struct Params : LevelIceParams, WaterParams {
+    // the ice (thickness, radius, packing, bonds, contact, design-code inputs) and the water:
+    // scenarios/level_ice.hpp; the domain:
+    double sheet_length = 1.2;  ///< length of the domain's ice along the drift at the start, m
+    double sheet_width = 1.0;   ///< m
+    double drift_speed = 0.5;   ///< m/s
+    double gap = 0.005;         ///< sheet front to cone face at the sheet bottom, m
     // A sheet that meets the rigid cone at full speed sends a stress wave of about rho c v
     // (135 kPa for the default ice at 0.5 m/s, five times the bond tensile strength) that
     // shatters a small sheet: the drive and the current start from rest instead, close to the
@@ -109,18 +81,6 @@ struct LevelIceCone {
     double neck_diameter = 0.25;       ///< m
     double structure_friction = 0.12;  ///< ice-steel, -
     int segments = 48;                 ///< facets around the cone
-    // water (water/water.hpp)
-    double water_density = 1025.0;  ///< kg/m^3
-    double drag_coefficient = 0.5;  ///< form drag on exposed edges C_d, - (Lu et al. 2011: 0.5-1)
-    double skin_friction = 0.004;   ///< skin friction on the wetted bottom C_w, - (McPhee 1980: 0.003-0.006)
-    /// 1 = heave added mass rho_w L_a per unit area (deep water, wavelength 2 pi L_a; Squire et
-    /// al. 1996), 0 = none.
-    int added_mass = 1;
-    double added_mass_length = 0.0;  ///< L_a, m; 0 = the ice's characteristic length Lc
-    /// Absorbing bands along both sides and the rear of the domain (Israeli & Orszag 1981):
-    /// width, m (0 = none), and the damping rate at their outer edge, 1/s.
-    double sponge_width = 0.0;
-    double sponge_rate = 2.0;
     // run
     double t_end = 2.0;          ///< simulated time, s
     double dt = 0.0;             ///< s; 0 = dt_safety x critical
@@ -134,41 +94,13 @@ struct LevelIceCone {
     double checkpoint_every = 0.0;  ///< simulated s between checkpoints; 0 = only at wall_limit
     double wall_limit = 0.0;        ///< wall s after which the run saves a checkpoint and stops; 0 = none
     int resume = 0;                 ///< 1 = continue from output_dir/checkpoint.bin
-    // design-code inputs: macro properties of the DEM ice (from the virtual laboratory)
-    // What the calibration achieved with the bonds above (bending E on the nominal section).
-    double flexural_strength = 50.08e3;  ///< sigma_f for ISO 19906 and Ralston, Pa
-    double youngs_modulus = 83.29e6;     ///< E for the ISO characteristic length, Pa
-    double rubble_height = 0.0;          ///< ISO hr; 0 for a narrow cone that clears its ice, m
-
-    /// The sheets' packing: random dense, radii D/2 (1 +- 0.2), bonds across gaps up to 0.7 r,
-    /// 200 relaxation sweeps per size step (solid fraction about 0.53).
-    static PackingParams sheet_packing() {
-      PackingParams q;
-      q.packing = "random";
-      q.bond_tolerance = 0.7;
-      q.max_sweeps = 200;
-      return q;
-    }
+    double rubble_height = 0.0;     ///< ISO hr; 0 for a narrow cone that clears its ice, m
 
     template <class V>
     void describe(V& v) {
-      v("thickness", thickness, "m", io::above(0.0).upto(10.0), "level ice thickness h");
+      LevelIceParams::describe(v);
       v("sheet_length", sheet_length, "m", io::above(0.0), "length of the domain's ice along the drift");
       v("sheet_width", sheet_width, "m", io::above(0.0), "sheet width across the drift");
-      v("radius", radius, "m", io::above(0.0).upto(1.0), "mean sphere radius");
-      v("ice_density", ice_density, "kg/m^3", io::above(0.0), "ice density");
-      v.group("packing", packing);
-      v("bond_modulus", bond_modulus, "Pa", io::above(0.0), "parallel-bond modulus");
-      v("stiffness_ratio", stiffness_ratio, "-", io::above(0.0), "bond normal/shear stiffness ratio");
-      v("radius_multiplier", radius_multiplier, "-", io::above(0.0).upto(1.0), "bond radius / sphere radius");
-      v("tensile_strength", tensile_strength, "Pa", io::above(0.0), "bond tensile strength");
-      v("shear_strength", shear_strength, "Pa", io::above(0.0), "bond shear strength");
-      v("damping_normal", damping_normal, "-", io::at_least(0.0).below(1.0), "bond dashpot damping ratio, normal");
-      v("damping_shear", damping_shear, "-", io::at_least(0.0).below(1.0), "bond dashpot damping ratio, shear");
-      v("damping_twist", damping_twist, "-", io::at_least(0.0).below(1.0), "bond dashpot damping ratio, twist");
-      v("damping_bending", damping_bending, "-", io::at_least(0.0).below(1.0), "bond dashpot damping ratio, bending");
-      v("ice_friction", ice_friction, "-", io::at_least(0.0), "ice-ice friction coefficient");
-      v("ice_restitution", ice_restitution, "-", io::above(0.0).upto(1.0), "ice-ice restitution");
       v("drift_speed", drift_speed, "m/s", io::above(0.0).upto(10.0), "ice drift speed");
       v("gap", gap, "m", io::at_least(0.0), "initial gap between sheet bottom and cone face");
       v("ramp_time", ramp_time, "s", io::at_least(0.0),
@@ -185,15 +117,7 @@ struct LevelIceCone {
       v("neck_diameter", neck_diameter, "m", io::above(0.0), "neck diameter above the cone");
       v("structure_friction", structure_friction, "-", io::at_least(0.0), "ice-structure friction");
       v("segments", segments, "-", io::at_least(8).upto(1024), "facets around the cone");
-      v("water_density", water_density, "kg/m^3", io::above(0.0), "water density");
-      v("drag_coefficient", drag_coefficient, "-", io::at_least(0.0), "form drag coefficient on exposed edges");
-      v("skin_friction", skin_friction, "-", io::at_least(0.0).below(1.0),
-        "skin friction coefficient on the wetted bottom");
-      v("added_mass", added_mass, "-", io::at_least(0).upto(1), "1 = heave added mass rho_w L_a per unit area");
-      v("added_mass_length", added_mass_length, "m", io::at_least(0.0), "added-mass length L_a (0 = Lc of the ice)");
-      v("sponge_width", sponge_width, "m", io::at_least(0.0),
-        "width of the absorbing bands at the sides and rear (0 = none)");
-      v("sponge_rate", sponge_rate, "1/s", io::at_least(0.0), "damping rate at the bands' outer edge");
+      WaterParams::describe(v);
       v("t_end", t_end, "s", io::above(0.0), "simulated time");
       v("dt", dt, "s", io::at_least(0.0), "time step (0 = automatic)");
       v("dt_safety", dt_safety, "-", io::above(0.0).upto(1.0), "fraction of the critical step");
@@ -205,22 +129,15 @@ struct LevelIceCone {
       v("wall_limit", wall_limit, "s", io::at_least(0.0),
         "wall time after which the run saves a checkpoint and stops (0 = none)");
       v("resume", resume, "-", io::at_least(0).upto(1), "1 = continue from output_dir/checkpoint.bin");
-      v("flexural_strength", flexural_strength, "Pa", io::above(0.0), "sigma_f for the design codes");
-      v("youngs_modulus", youngs_modulus, "Pa", io::above(0.0), "ice E for the design codes");
       v("rubble_height", rubble_height, "m", io::at_least(0.0), "ISO 19906 rubble height");
     }
   };
 
   /// The ice's characteristic length Lc = (E h^3 / (12 rho_w g (1 - nu^2)))^(1/4), nu = 0.3, of
   /// the design-code inputs, m (REFERENCE.md).
-  static double characteristic_length(const Params& p) {
-    return analysis::characteristic_length(p.youngs_modulus, p.thickness, p.water_density);
-  }
+  static double characteristic_length(const Params& p) { return level_ice::characteristic_length(p, p); }
   /// The heave added-mass length in use, m (0: none).
-  static double added_mass_length(const Params& p) {
-    if (!p.added_mass) return 0.0;
-    return p.added_mass_length > 0 ? p.added_mass_length : characteristic_length(p);
-  }
+  static double added_mass_length(const Params& p) { return level_ice::added_mass_length(p, p); }
 
   /// Geometric checks that no single range can express; refused before any work starts.
   static void check(const Params& p) {
@@ -233,11 +150,7 @@ struct LevelIceCone {
     if (p.neck_diameter >= p.diameter)
       fail("neck_diameter = " + num(p.neck_diameter) + " m must be below diameter = " + num(p.diameter) +
            " m (allowed range (0, diameter))");
-    // Flexure needs several particles through the thickness (NRL report AD1096644): at least the
-    // room of 3 HCP layers, h >= 2 r (1 + 2 sqrt(2/3)) = 5.27 r.
-    if (hcp_layers(p.thickness, p.radius) < 3)
-      fail("thickness = " + num(p.thickness) + " m holds fewer than 3 sphere layers of radius " + num(p.radius) +
-           " m; allowed range [" + num(2 * p.radius * (1 + 2 * std::sqrt(2.0 / 3.0))) + ", 10] m");
+    level_ice::check_layers(p);
     if (p.sheet_width < p.diameter)
       fail("sheet_width = " + num(p.sheet_width) + " m is narrower than the cone diameter " + num(p.diameter) +
            " m: the sheet would not load the whole structure; allowed range [diameter, inf)");
@@ -338,17 +251,11 @@ struct LevelIceCone {
     check(p);
     const Layout l = layout(p);
     const double total = p.sheet_length + (p.feed_length > 0 ? p.feed_length : 0.0);
-    const auto sheet = floating_sheet(l.reservoir_end, -p.sheet_width / 2, total, p.sheet_width, p.thickness, p.radius,
-                                      p.packing, p.ice_density, p.water_density, 0);
+    const auto sheet = level_ice::sheet(p, p, l.reservoir_end, -p.sheet_width / 2, total, p.sheet_width);
     Settings<T> s;
     s.dt = p.dt;
     s.dt_safety = p.dt_safety;
-    s.water.enabled = true;
-    s.water.level = 0;
-    s.water.density = p.water_density;
-    s.water.drag_coefficient = p.drag_coefficient;
-    s.water.skin_friction = p.skin_friction;
-    s.water.added_mass_length = added_mass_length(p);
+    level_ice::set_water(s, p, p);
     if (p.sponge_width > 0) {
       // Bands along both sides and at the rear (the feed line, or the drive rows); the front,
       // where the cone is, stays open.
@@ -364,12 +271,7 @@ struct LevelIceCone {
     // The current moves with the sheet, so undisturbed ice feels no drag (drifting sheet).
     s.water.current = {drift_speed_at(p, 0), 0, 0};
     Simulation<Config> sim(s);
-    contact::Material ice = contact::sea_ice();
-    ice.density = sheet.element_density;
-    ice.friction = p.ice_friction;
-    ice.restitution = p.ice_restitution;
-    ice.youngs_modulus = p.bond_modulus;
-    const unsigned m_ice = sim.add_material(ice);
+    const unsigned m_ice = sim.add_material(level_ice::material(p, sheet));
     const unsigned m_steel = sim.add_material(contact::steel());
     sim.set_pair(m_ice, m_steel, p.structure_friction, p.ice_restitution);
     const unsigned m_side = sim.add_material(contact::steel());
@@ -386,16 +288,7 @@ struct LevelIceCone {
       else
         sim.make_dormant(i);
     }
-    sim.set_bond_params({.modulus = T(p.bond_modulus),
-                         .stiffness_ratio = T(p.stiffness_ratio),
-                         .radius_multiplier = T(p.radius_multiplier),
-                         .tensile_strength = T(p.tensile_strength),
-                         .shear_strength = T(p.shear_strength),
-                         .damping_normal = T(p.damping_normal),
-                         .damping_shear = T(p.damping_shear),
-                         .damping_twist = T(p.damping_twist),
-                         .damping_bending = T(p.damping_bending)});
-    sim.bond_neighbours(p.packing.bond_tolerance + sheet.packing.bond_gap);
+    level_ice::bond(sim, p, sheet);
     sim.add_wall(cone_mesh(p), m_steel);
     if (p.confined) {
       const double x0 = l.reservoir_end - 1.0, x1 = p.diameter / 2 + std::max(p.sink_distance, 2.0 * p.diameter) + 1.0;
@@ -645,33 +538,14 @@ struct LevelIceCone {
     // load row per sample and one break row per broken bond, before it writes anything: a wrong
     // checkpoint leaves the folder as it was. A fresh run removes an earlier run's checkpoint.
     std::vector<std::vector<double>> kept_loads, kept_breaks;
+    probes::start_or_resume(sim, p, dir, p.resume, p.t_end, run_control,
+                            "t_end, wall_limit, checkpoint_every, frame_every and output_dir", log);
     if (p.resume) {
-      if (!fs::exists(checkpoint))
-        throw io::ParameterError("resume = 1: " + checkpoint.string() +
-                                 " does not exist (a run with wall_limit or checkpoint_every writes it)");
-      check_resume_params(p, dir / "params.cfg");
-      probes::restore_checkpoint(sim, checkpoint, p, run_control,
-                                 "t_end, wall_limit, checkpoint_every, frame_every and output_dir");
-      if (!(double(sim.time()) < p.t_end))
-        throw io::ParameterError("resume = 1 with t_end = " + std::to_string(p.t_end) +
-                                 " s: the checkpoint is at t = " + std::to_string(double(sim.time())) +
-                                 " s; allowed range (" + std::to_string(double(sim.time())) + ", inf) s");
       const auto samples = sim.step_count() / interval_steps(p.sample_every, double(sim.dt()));
       kept_loads = probes::records_until(dir / "loads.csv", double(sim.time()), samples);
       kept_breaks = probes::records_until(dir / "breaks.csv", double(sim.time()), sim.broken_bond_count());
-    } else {
-      probes::remove_stale_checkpoint(checkpoint, log);
     }
-    fs::create_directories(dir);
-    {
-      // Written beside and renamed over, as the records: a kill leaves a whole params.cfg.
-      const fs::path cfg = dir / "params.cfg", tmp = dir / "params.cfg.tmp";
-      std::ofstream os(tmp, std::ios::trunc);
-      io::write_config(os, p);
-      os.close();
-      if (!os) throw std::runtime_error("writing " + tmp.string() + " failed");
-      fs::rename(tmp, cfg);
-    }
+    probes::write_params(dir, p);
     log << "level ice on a cone: " << sim.size() << " spheres (" << sim.live_count()
         << " in the domain, the rest in its feed), " << sim.bond_count() << " bonds, " << p.packing.packing
         << " packing, h / D = " << p.thickness / (2 * p.radius) << ", Lc = " << lc << " m\n  dt = " << sim.dt()
