@@ -23,6 +23,30 @@ if(ICEDEM_HAVE_CUDA)
   target_link_libraries(level_ice_cone_cuda PRIVATE icedem::cuda)
 endif()
 
+# Ship in level ice (issue 12): resistance against travelled distance, Lindqvist and Riska.
+icedem_add_example(ship_level_ice ship_level_ice/main.cpp)
+if(ICEDEM_BUILD_TESTS)
+  add_test(NAME example_ship_level_ice_refuses_bad_input COMMAND ship_level_ice hull.draft=0.5)
+  set_tests_properties(example_ship_level_ice_refuses_bad_input PROPERTIES WILL_FAIL TRUE)
+endif()
+icedem_add_example(ship_level_ice_study ship_level_ice_study/main.cpp)
+if(ICEDEM_BUILD_TESTS)
+  # Smoke run of CI size: 2 thicknesses x 2 speeds of the CI transit's hull and field (about a
+  # minute on 2 cores); every run must break bonds and meet a positive resistance (exit code 0).
+  add_test(NAME example_ship_level_ice_study_smoke
+           COMMAND ship_level_ice_study thicknesses=0.11,0.13 speeds=0.5,1 ship.thickness=0.11 ship.field_length=0.4
+                   ship.field_width=0.45 ship.hull.length=1 ship.hull.beam=0.2 ship.hull.draft=0.1 ship.hull.depth=0.2
+                   ship.hull.bow_length=0.2 ship.hull.parallel_length=0.5 ship.hull.bow_segments=6 ship.gap=0.02
+                   ship.ramp_time=0.05 output_dir=${CMAKE_CURRENT_BINARY_DIR}/smoke_ship_study)
+  set_tests_properties(example_ship_level_ice_study_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endif()
+if(ICEDEM_HAVE_CUDA)
+  add_executable(ship_level_ice_cuda ship_level_ice/main_cuda.cu)
+  target_link_libraries(ship_level_ice_cuda PRIVATE icedem::cuda)
+  add_executable(ship_level_ice_study_cuda ship_level_ice_study/main_cuda.cu)
+  target_link_libraries(ship_level_ice_study_cuda PRIVATE icedem::cuda)
+endif()
+
 # Virtual ice laboratory (issue 3): compression, bending, the size-effect study, calibration.
 icedem_add_example(uniaxial_compression uniaxial_compression/main.cpp)
 icedem_add_example(three_point_bending three_point_bending/main.cpp)
