@@ -15,6 +15,10 @@ if(ICEDEM_BUILD_TESTS)
            COMMAND level_ice_cone t_end=0.3 ramp_time=0.1 sheet_length=0.6 sheet_width=0.5 diameter=0.25 neck_diameter=0.12
                    frame_every=0.15 output_dir=${CMAKE_CURRENT_BINARY_DIR}/smoke_cone)
   set_tests_properties(example_level_ice_cone_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  # Kill soak (tools/soak.sh): runs and resumes of a small case killed at random moments end
+  # with the uncut run's records, byte for byte.
+  add_test(NAME soak_kill_resume COMMAND ${PROJECT_SOURCE_DIR}/tools/soak.sh $<TARGET_FILE:level_ice_cone> 2
+                                         ${CMAKE_CURRENT_BINARY_DIR}/soak)
   add_test(NAME example_level_ice_cone_refuses_bad_input COMMAND level_ice_cone thickness=-1)
   set_tests_properties(example_level_ice_cone_refuses_bad_input PROPERTIES WILL_FAIL TRUE)
 endif()

@@ -42,6 +42,17 @@ if(ICEDEM_HAVE_OPENMP)
   target_link_libraries(icedem_unit PRIVATE icedem::omp)
 endif()
 
+if(ICEDEM_SANITIZE)
+  # tools/sanitize.sh: the unit tests and these physics files under AddressSanitizer and UBSan
+  # (the whole physics suite would take CI's budget several times over at sanitizer speed).
+  icedem_add_test_exe(icedem_physics_sanitize BACKEND ::icedem::backends::Serial
+                      SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_determinism.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_walls.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_water.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_parallel_bond.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_checkpoint_trust.cpp)
+endif()
+
 if(ICEDEM_HAVE_CUDA)
   add_subdirectory(cuda)
 endif()

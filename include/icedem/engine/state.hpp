@@ -34,7 +34,9 @@ std::vector<typename Vector::value_type> to_host(const Vector& d) {
 template <class Vector>
 void from_host(Vector& d, const std::vector<typename Vector::value_type>& h) {
   d.resize(h.size());
-  thrust::copy(h.begin(), h.end(), d.begin());
+  // Thrust copies a trivial range with &*first, which for an empty std::vector binds a reference
+  // to its null storage (undefined behaviour, found by UBSan in tests/fuzz): nothing to copy.
+  if (!h.empty()) thrust::copy(h.begin(), h.end(), d.begin());
 }
 
 /// Per-element columns.
