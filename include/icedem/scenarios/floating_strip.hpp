@@ -14,6 +14,7 @@
 #include "icedem/engine/simulation.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/scenarios/floating_sheet.hpp"
+#include "icedem/scenarios/level_ice.hpp"
 #include "icedem/scenarios/specimen.hpp"
 
 namespace icedem::scenarios {
@@ -55,13 +56,8 @@ struct FloatingStrip {
     double flexural_strength = 1e5;  ///< sigma_f of the packing from the laboratory, Pa
     double dt_safety = 0.4;          ///< fraction of the critical step, -
 
-    static PackingParams sheet_packing() {
-      PackingParams q;
-      q.packing = "random";
-      q.bond_tolerance = 0.7;
-      q.max_sweeps = 200;
-      return q;
-    }
+    /// The level-ice sheets' packing (scenarios/level_ice.hpp).
+    static PackingParams sheet_packing() { return LevelIceParams::sheet_packing(); }
 
     template <class V>
     void describe(V& v) {

@@ -36,6 +36,7 @@
 #include "icedem/scenarios/floating_sheet.hpp"
 #include "icedem/scenarios/ice_sheet.hpp"
 #include "icedem/scenarios/level_ice.hpp"
+#include "icedem/scenarios/run_params.hpp"
 
 namespace icedem::scenarios {
 
@@ -51,9 +52,9 @@ struct LevelIceCone {
   /// Every parameter with default, unit and range (io/params.hpp). The defaults are sized for
   /// the README's main job: a model-scale sheet that breaks against the cone within a few
   /// minutes on 2 CPU cores. Full-scale JZ20-2-like values: bench/cases/cone_jz20_fullscale.cfg.
-  struct Params : LevelIceParams, WaterParams {
+  struct Params : LevelIceParams, WaterParams, RunParams {
     // the ice (thickness, radius, packing, bonds, contact, design-code inputs) and the water:
-    // scenarios/level_ice.hpp; the domain:
+    // scenarios/level_ice.hpp; dt, sampling and checkpoints: scenarios/run_params.hpp; the domain:
     double sheet_length = 1.2;  ///< length of the domain's ice along the drift at the start, m
     double sheet_width = 1.0;   ///< m
     double drift_speed = 0.5;   ///< m/s
@@ -82,19 +83,10 @@ struct LevelIceCone {
     double structure_friction = 0.12;  ///< ice-steel, -
     int segments = 48;                 ///< facets around the cone
     // run
-    double t_end = 2.0;          ///< simulated time, s
-    double dt = 0.0;             ///< s; 0 = dt_safety x critical
-    double dt_safety = 0.4;      ///< fraction of the critical step (power-iteration estimate of the bonded sheet), -
-    double sample_every = 1e-3;  ///< load sampling interval, s
-    double frame_every = 0.1;    ///< VTK frame interval, s; 0 = no frames
+    double t_end = 2.0;        ///< simulated time, s
+    double frame_every = 0.1;  ///< VTK frame interval, s; 0 = no frames
     std::string output_dir = "out/cone";
-    // Long runs in parts: a checkpoint (output_dir/checkpoint.bin) at sample times; a run that
-    // reaches wall_limit saves one and stops; resume = 1 continues from it bit for bit (the
-    // records up to it are kept), and t_end may be raised to run on.
-    double checkpoint_every = 0.0;  ///< simulated s between checkpoints; 0 = only at wall_limit
-    double wall_limit = 0.0;        ///< wall s after which the run saves a checkpoint and stops; 0 = none
-    int resume = 0;                 ///< 1 = continue from output_dir/checkpoint.bin
-    double rubble_height = 0.0;     ///< ISO hr; 0 for a narrow cone that clears its ice, m
+    double rubble_height = 0.0;  ///< ISO hr; 0 for a narrow cone that clears its ice, m
 
     template <class V>
     void describe(V& v) {
@@ -119,16 +111,9 @@ struct LevelIceCone {
       v("segments", segments, "-", io::at_least(8).upto(1024), "facets around the cone");
       WaterParams::describe(v);
       v("t_end", t_end, "s", io::above(0.0), "simulated time");
-      v("dt", dt, "s", io::at_least(0.0), "time step (0 = automatic)");
-      v("dt_safety", dt_safety, "-", io::above(0.0).upto(1.0), "fraction of the critical step");
-      v("sample_every", sample_every, "s", io::above(0.0), "load sampling interval");
+      RunParams::describe(v);
       v("frame_every", frame_every, "s", io::at_least(0.0), "VTK frame interval (0 = none)");
       v("output_dir", output_dir, "", "output folder");
-      v("checkpoint_every", checkpoint_every, "s", io::at_least(0.0),
-        "simulated time between checkpoints (0 = only at wall_limit)");
-      v("wall_limit", wall_limit, "s", io::at_least(0.0),
-        "wall time after which the run saves a checkpoint and stops (0 = none)");
-      v("resume", resume, "-", io::at_least(0).upto(1), "1 = continue from output_dir/checkpoint.bin");
       v("rubble_height", rubble_height, "m", io::at_least(0.0), "ISO 19906 rubble height");
     }
   };
@@ -381,15 +366,12 @@ struct LevelIceCone {
   };
 
   /// Keys a resumed run may change: how long and how it runs, not what it simulates.
-  static bool run_control(const std::string& key) {
-    return key == "t_end" || key == "resume" || key == "wall_limit" || key == "checkpoint_every" ||
-           key == "frame_every" || key == "output_dir" || key == "packing.cache";
-  }
+  static bool run_control(const std::string& key) { return RunParams::run_control(key); }
   /// A resumed run must simulate what the run that wrote the checkpoint simulated (its
   /// params.cfg): the simulation's fingerprint cannot see the ramp, the drift speed or the
   /// sampling, which live in the scenario.
   static void check_resume_params(const Params& p, const std::filesystem::path& cfg) {
-    probes::check_resume_params(p, cfg, run_control, "t_end, wall_limit, checkpoint_every, frame_every and output_dir");
+    probes::check_resume_params(p, cfg, run_control, RunParams::run_control_keys);
   }
 
   /// The frame of the break-log analysis: ice drifting as the drive, the cone, the domain's
@@ -538,8 +520,7 @@ struct LevelIceCone {
     // load row per sample and one break row per broken bond, before it writes anything: a wrong
     // checkpoint leaves the folder as it was. A fresh run removes an earlier run's checkpoint.
     std::vector<std::vector<double>> kept_loads, kept_breaks;
-    probes::start_or_resume(sim, p, dir, p.resume, p.t_end, run_control,
-                            "t_end, wall_limit, checkpoint_every, frame_every and output_dir", log);
+    probes::start_or_resume(sim, p, dir, p.resume, p.t_end, run_control, RunParams::run_control_keys, log);
     if (p.resume) {
       const auto samples = sim.step_count() / interval_steps(p.sample_every, double(sim.dt()));
       kept_loads = probes::records_until(dir / "loads.csv", double(sim.time()), samples);

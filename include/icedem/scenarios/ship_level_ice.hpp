@@ -30,6 +30,7 @@
 #include "icedem/probes/frames.hpp"
 #include "icedem/probes/progress.hpp"
 #include "icedem/scenarios/level_ice.hpp"
+#include "icedem/scenarios/run_params.hpp"
 #include "icedem/shapes/triangle.hpp"
 
 namespace icedem::scenarios {
@@ -87,7 +88,7 @@ struct ShipLevelIce {
   /// Every parameter with default, unit and range (io/params.hpp). The defaults are sized for
   /// a run of a few minutes on 2 CPU cores: the model ice of the cone's main job, a 1 m x 1 m
   /// field, the model hull at 0.5 m/s. Full scale: bench/cases/ship_xuelong_fullscale.cfg.
-  struct Params : LevelIceParams, WaterParams {
+  struct Params : LevelIceParams, WaterParams, RunParams {
     Hull hull;
     double field_length = 1.0;  ///< ice field along the course, m
     double field_width = 1.0;   ///< ice field across the course, m
@@ -100,15 +101,9 @@ struct ShipLevelIce {
     double gap = 0.05;                 ///< foremost point of the hull (within the ice's thickness) to the ice edge, m
     double structure_friction = 0.12;  ///< ice-hull, -
     // run
-    double t_end = 0.0;          ///< s; 0 = until the stem has left the field by 0.3 bow lengths
-    double dt = 0.0;             ///< s; 0 = dt_safety x critical
-    double dt_safety = 0.4;      ///< fraction of the critical step, -
-    double sample_every = 1e-3;  ///< resistance sampling interval, s
-    double frame_every = 0.0;    ///< VTK frame interval, s; 0 = no frames
+    double t_end = 0.0;        ///< s; 0 = until the stem has left the field by 0.3 bow lengths
+    double frame_every = 0.0;  ///< VTK frame interval, s; 0 = no frames
     std::string output_dir = "out/ship-level";
-    double checkpoint_every = 0.0;  ///< simulated s between checkpoints; 0 = only at wall_limit
-    double wall_limit = 0.0;        ///< wall s after which the run saves a checkpoint and stops; 0 = none
-    int resume = 0;                 ///< 1 = continue from output_dir/checkpoint.bin
 
     template <class V>
     void describe(V& v) {
@@ -125,16 +120,9 @@ struct ShipLevelIce {
       v("structure_friction", structure_friction, "-", io::at_least(0.0), "ice-hull friction");
       WaterParams::describe(v);
       v("t_end", t_end, "s", io::at_least(0.0), "simulated time (0 = until the bow has left the field)");
-      v("dt", dt, "s", io::at_least(0.0), "time step (0 = automatic)");
-      v("dt_safety", dt_safety, "-", io::above(0.0).upto(1.0), "fraction of the critical step");
-      v("sample_every", sample_every, "s", io::above(0.0), "resistance sampling interval");
+      RunParams::describe(v);
       v("frame_every", frame_every, "s", io::at_least(0.0), "VTK frame interval (0 = none)");
       v("output_dir", output_dir, "", "output folder");
-      v("checkpoint_every", checkpoint_every, "s", io::at_least(0.0),
-        "simulated time between checkpoints (0 = only at wall_limit)");
-      v("wall_limit", wall_limit, "s", io::at_least(0.0),
-        "wall time after which the run saves a checkpoint and stops (0 = none)");
-      v("resume", resume, "-", io::at_least(0).upto(1), "1 = continue from output_dir/checkpoint.bin");
     }
   };
 
@@ -435,10 +423,7 @@ struct ShipLevelIce {
   }
 
   /// Keys a resumed run may change: how long and how it runs, not what it simulates.
-  static bool run_control(const std::string& key) {
-    return key == "t_end" || key == "resume" || key == "wall_limit" || key == "checkpoint_every" ||
-           key == "frame_every" || key == "output_dir" || key == "packing.cache";
-  }
+  static bool run_control(const std::string& key) { return RunParams::run_control(key); }
 
   /// Runs to t_end (end_time) writing resistance.csv, breaks.csv and VTK frames into output_dir;
   /// a resumed run continues from output_dir/checkpoint.bin with the records up to it.
@@ -449,7 +434,7 @@ struct ShipLevelIce {
     const auto hull = hull_mesh(p);
     const Layout l = layout(p, hull);
     const double t_end = end_time(p, l);
-    const std::string allowed = "t_end, wall_limit, checkpoint_every, frame_every and output_dir";
+    const std::string allowed = RunParams::run_control_keys;
     probes::start_or_resume(sim, p, dir, p.resume, t_end, run_control, allowed, log);
     std::vector<std::vector<double>> kept_rows, kept_breaks;
     if (p.resume) {

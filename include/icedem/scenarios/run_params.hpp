@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// How a scenario's run steps, samples and goes on in parts: a describable group whose keys sit at
+// the scenario's top level, and the keys a resumed run may change.
+#pragma once
+
+#include <string>
+
+#include "icedem/io/params.hpp"
+
+namespace icedem::scenarios {
+
+/// The time step, the records' sampling and the checkpoints of a long run (probes/checkpoints.hpp).
+/// A scenario adds its own t_end, frame_every and output_dir, whose defaults are its own.
+struct RunParams {
+  double dt = 0.0;             ///< s; 0 = dt_safety x critical
+  double dt_safety = 0.4;      ///< fraction of the critical step (power-iteration estimate of the bonded sheet), -
+  double sample_every = 1e-3;  ///< sampling interval of the records, s
+  // Long runs in parts: a checkpoint (output_dir/checkpoint.bin) at sample times; a run that
+  // reaches wall_limit saves one and stops; resume = 1 continues from it bit for bit (the
+  // records up to it are kept), and t_end may be raised to run on.
+  double checkpoint_every = 0.0;  ///< simulated s between checkpoints; 0 = only at wall_limit
+  double wall_limit = 0.0;        ///< wall s after which the run saves a checkpoint and stops; 0 = none
+  int resume = 0;                 ///< 1 = continue from output_dir/checkpoint.bin
+
+  /// Keys at the level of the scenario (call as RunParams::describe(v)).
+  template <class V>
+  void describe(V& v) {
+    v("dt", dt, "s", io::at_least(0.0), "time step (0 = automatic)");
+    v("dt_safety", dt_safety, "-", io::above(0.0).upto(1.0), "fraction of the critical step");
+    v("sample_every", sample_every, "s", io::above(0.0), "sampling interval of the records");
+    v("checkpoint_every", checkpoint_every, "s", io::at_least(0.0),
+      "simulated time between checkpoints (0 = only at wall_limit)");
+    v("wall_limit", wall_limit, "s", io::at_least(0.0),
+      "wall time after which the run saves a checkpoint and stops (0 = none)");
+    v("resume", resume, "-", io::at_least(0).upto(1), "1 = continue from output_dir/checkpoint.bin");
+  }
+
+  /// Keys a resumed run may change: how long and how it runs, not what it simulates.
+  static bool run_control(const std::string& key) {
+    return key == "t_end" || key == "resume" || key == "wall_limit" || key == "checkpoint_every" ||
+           key == "frame_every" || key == "output_dir" || key == "packing.cache";
+  }
+  /// Those keys, for messages.
+  static constexpr const char* run_control_keys = "t_end, wall_limit, checkpoint_every, frame_every and output_dir";
+};
+
+}  // namespace icedem::scenarios
