@@ -14,7 +14,10 @@
 #       cone-window-SEED (bench/cases/cone_model_window.cfg, packing seed SEED), cone-full-SEED
 #       (bench/cases/cone_jz20_fullscale.cfg, packing read from .packing-cache/ when carried): both
 #       stop at a checkpoint before their limit and continue from it when run again on the machine,
-#       cone-study-hH (the study's thickness H alone, into cone_study_hH).
+#       cone-study-hH (the study's thickness H alone, into cone_study_hH), ship-default
+#       (ship_level_ice_cuda on its defaults), ship-study (ship_level_ice_study_cuda on its defaults),
+#       ship-full (bench/cases/ship_xuelong_fullscale.cfg, packing from .packing-cache, continued
+#       from its checkpoint like cone-full-SEED).
 # DEADLINE=S cuts every job's limit to end S s after the script's start (a device call's length).
 # PARALLEL=1 runs the jobs at once, each logging to its own file (small cases leave most of the
 # GPU idle; with MPS, when the machine has it, their kernels overlap).
@@ -86,6 +89,11 @@ run_job() {
                  bending_specimens=none output_dir=$runs/study_compression ;;
     study-bending) timeout "$limit" $ex/size_effect_study_cuda compression_specimens=none \
                  bending_d_over_l=0.3333333333,0.25,0.2,0.1666666667,0.125 output_dir=$runs/study_bending ;;
+    ship-full) timeout "$limit" $ex/ship_level_ice_cuda --config=bench/cases/ship_xuelong_fullscale.cfg \
+                 packing.cache=.packing-cache wall_limit=$(( limit - 40 )) checkpoint_every=2 output_dir=$runs/$job \
+                 $(resume $job) ;;
+    ship-default) timeout "$limit" $ex/ship_level_ice_cuda output_dir=$runs/ship_default ;;
+    ship-study) timeout "$limit" $ex/ship_level_ice_study_cuda output_dir=$runs/ship_study ;;
     cuda-tests) timeout "$limit" $build/tests/cuda/icedem_cuda_tests --duration=true | tail -25 ;;
     slab) timeout "$limit" $build/bench/bonded_slab_cuda 10000000 100 ;;
     *) echo "unknown job $job" ;;
