@@ -7,7 +7,7 @@
 # (defaults: build/examples/level_ice_cone, 10 trials, out/soak). Exits nonzero if any trial's
 # records differ from the uncut run's or a run fails otherwise than by the kill.
 set -uo pipefail
-bin=${1:-build/examples/level_ice_cone}
+bin=${1:-$(dirname "$0")/../build/examples/level_ice_cone}
 trials=${2:-10}
 root=${3:-out/soak}
 case_args="sheet_length=0.3 sheet_width=0.25 diameter=0.2 neck_diameter=0.1 gap=0.005 ramp_time=0.05 t_end=0.08
@@ -41,6 +41,10 @@ for t in $(seq 1 "$trials"); do
     if [ $rc -eq 137 ]; then
       kills=$((kills + 1))
     elif [ $rc -le 1 ]; then
+      break
+    elif grep -q "resume = 1 with t_end" "$dir.log.$((parts - 1))"; then
+      # Killed after its last checkpoint (while it summarised): the checkpoint is at t_end and
+      # the records are complete; a resume is refused for want of time to run.
       break
     else
       echo "trial $t: a part exited $rc"

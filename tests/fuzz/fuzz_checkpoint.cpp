@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // libFuzzer target: the checkpoint reader (probes::restore_checkpoint: archive header, checksum,
 // records, the model's fingerprint, clocks, state numbers, the stored run parameters) of a small
-// cone case. Half of the inputs (first byte odd) get a valid checksum trailer written over their
-// last 16 bytes, so that mutations reach the checks behind the checksum. A refusal
+// cone case, each input restored into a fresh copy of the case (a restore that succeeds changes
+// the state). Half of the inputs (the byte in the middle odd) get a valid checksum trailer
+// written over their last 16 bytes, so that mutations reach the checks behind the checksum; the
+// other half meet the checksum test itself. A refusal
 // (std::runtime_error or io::ParameterError naming the file and what is wrong) is an answer;
 // anything else escaping, a crash or a sanitizer report is a finding. With ICEDEM_FUZZ_SEED=FILE
 // set, the case's own checkpoint is written to FILE first (the seed corpus).
@@ -54,14 +56,15 @@ struct Case {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static Case c;
   std::vector<std::uint8_t> bytes(data, data + size);
-  if (size >= 16 && (data[0] & 1)) {
+  if (size >= 16 && (data[size / 2] & 1)) {
     std::memcpy(bytes.data() + size - 16, "fnv1a64", 8);
     const std::uint64_t sum = io::fnv1a64(bytes.data(), size - 16);
     for (int k = 0; k < 8; ++k) bytes[size - 8 + k] = std::uint8_t(sum >> (8 * k));
   }
   const auto path = fuzz::write_input("checkpoint", bytes.data(), bytes.size());
   try {
-    probes::restore_checkpoint(c.sim, path, c.p, Cone::run_control, "t_end");
+    auto sim = c.sim;
+    probes::restore_checkpoint(sim, path, c.p, Cone::run_control, "t_end");
   } catch (const io::ParameterError&) {
   } catch (const std::runtime_error&) {
   }

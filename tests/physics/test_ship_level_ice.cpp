@@ -85,6 +85,10 @@ TEST_CASE("ship in level ice: bad input is refused with the parameter's name and
   refuses(
       p, [](auto& q) { q.hull.form.stem_angle = 95; }, "hull.stem_angle");
   refuses(
+      p, [](auto& q) { q.hull.form.stem_angle = 90; }, "hull.stem_angle");  // Lindqvist divides by tan
+  refuses(
+      p, [](auto& q) { q.structure_friction = 2; }, "structure_friction");  // above Lindqvist's cos(psi) / sin(phi)
+  refuses(
       p, [](auto& q) { q.hull.form.entrance_angle = 10; }, "hull.entrance_angle");
   refuses(
       p, [](auto& q) { q.field_width = 0.3; }, "field_width");

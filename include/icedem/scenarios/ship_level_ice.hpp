@@ -72,8 +72,9 @@ struct ShipLevelIce {
       v("beam", form.beam, "m", io::above(0.0), "breadth at the waterline");
       v("draft", form.draft, "m", io::above(0.0), "keel below the waterline");
       v("depth", form.depth, "m", io::above(0.0), "keel to deck (above draft)");
-      v("stem_angle", form.stem_angle, "deg", io::above(0.0).upto(90.0), "stem line from the horizontal");
-      v("entrance_angle", form.entrance_angle, "deg", io::above(0.0).upto(90.0),
+      // Below 90 deg: Lindqvist's and Riska's formulas divide by tan of both.
+      v("stem_angle", form.stem_angle, "deg", io::above(0.0).below(90.0), "stem line from the horizontal");
+      v("entrance_angle", form.entrance_angle, "deg", io::above(0.0).below(90.0),
         "waterline angle at the stem from the centreline");
       v("flare_angle", form.flare_angle, "deg", io::above(0.0).upto(90.0),
         "side slope from the horizontal (90 = wall-sided)");
@@ -119,7 +120,8 @@ struct ShipLevelIce {
       v("gap", gap, "m", io::at_least(0.0), "initial clearance between the hull and the ice edge");
       v("structure_friction", structure_friction, "-", io::at_least(0.0), "ice-hull friction");
       WaterParams::describe(v);
-      v("t_end", t_end, "s", io::at_least(0.0), "simulated time (0 = until the bow has left the field)");
+      v("t_end", t_end, "s", io::at_least(0.0),
+        "simulated time (0 = until the foremost point is 0.3 bow lengths past the far edge)");
       RunParams::describe(v);
       v("frame_every", frame_every, "s", io::at_least(0.0), "VTK frame interval (0 = none)");
       v("output_dir", output_dir, "", "output folder");
@@ -220,12 +222,12 @@ struct ShipLevelIce {
            " kg/m^3 for the ice to float; allowed range (0, water_density)");
     const auto hull = hull_mesh(p);
     const auto box = geometry::bounding_box(hull);
-    const double band = hold_band(p);
+    const double band = p.edge_hold ? hold_band(p) : 0.0;
     const double beam = box.hi.y - box.lo.y;
     if (!(p.field_width > beam + 2 * band))
       fail("field_width = " + num(p.field_width) + " m leaves no channel for the hull's beam " + num(beam) +
-           " m between the held side bands of " + num(band) + " m; allowed range (" + num(beam + 2 * band) +
-           ", inf) m (beam + 2 hold_width)");
+           " m between the held side bands of " + num(band) + " m each; allowed range (" + num(beam + 2 * band) +
+           ", inf) m (the beam and both bands)");
     if (!(box.lo.z < -ice_draft(p) + p.thickness && box.hi.z > -ice_draft(p)))
       fail("the hull (z from " + num(box.lo.z) + " to " + num(box.hi.z) +
            " m) does not cut the ice's thickness; the ice lies at z in [" + num(-ice_draft(p)) + ", " +
@@ -238,6 +240,15 @@ struct ShipLevelIce {
       fail("t_end = " + num(p.t_end) + " s: the hull travels " + num(travel(p, p.t_end)) +
            " m by then and never reaches the ice " + num(p.gap) + " m ahead; allowed range (" +
            num(time_of_travel(p, p.gap)) + ", inf) s at speed = " + num(p.speed) + " m/s, or t_end = 0");
+    // The design formulas' own limits (angles below 90 deg; Lindqvist: a friction the stem's
+    // wedge can overcome), before the run rather than in its summary.
+    try {
+      (void)lindqvist(p);
+      (void)riska(p);
+    } catch (const std::invalid_argument& e) {
+      fail(std::string("the design formulas refuse this hull and ice: ") + e.what() +
+           "; check hull.stem_angle and hull.entrance_angle (allowed (0, 90) deg) and structure_friction");
+    }
     if (p.resume && !std::filesystem::exists(std::filesystem::path(p.output_dir) / "checkpoint.bin"))
       fail("resume = 1: " + (std::filesystem::path(p.output_dir) / "checkpoint.bin").string() +
            " does not exist (a run with wall_limit or checkpoint_every writes it); allowed: resume = 0");
