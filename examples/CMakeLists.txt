@@ -39,7 +39,7 @@ if(ICEDEM_BUILD_TESTS)
   # minute on 2 cores); every run must break bonds and meet a positive resistance (exit code 0).
   add_test(NAME example_ship_level_ice_study_smoke
            COMMAND ship_level_ice_study thicknesses=0.11,0.13 speeds=0.5,1 ship.thickness=0.11 ship.field_length=0.4
-                   ship.field_width=0.45 ship.hull.length=1 ship.hull.beam=0.2 ship.hull.draft=0.1 ship.hull.depth=0.2
+                   ship.field_width=0.5 ship.hull.length=1 ship.hull.beam=0.2 ship.hull.draft=0.1 ship.hull.depth=0.2
                    ship.hull.bow_length=0.2 ship.hull.parallel_length=0.5 ship.hull.bow_segments=6 ship.gap=0.02
                    ship.ramp_time=0.05 output_dir=${CMAKE_CURRENT_BINARY_DIR}/smoke_ship_study)
   set_tests_properties(example_ship_level_ice_study_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")

@@ -92,6 +92,10 @@ TEST_CASE("ship in level ice: bad input is refused with the parameter's name and
       p, [](auto& q) { q.hull.form.entrance_angle = 10; }, "hull.entrance_angle");
   refuses(
       p, [](auto& q) { q.field_width = 0.3; }, "field_width");
+  // Room for the beam and both held bands (0.36 m) but not for a free strip one sphere across
+  // beside the hull (0.44 m): the vice that squeezed spheres to 0.5 r in the study's smoke case.
+  refuses(
+      p, [](auto& q) { q.field_width = 0.43; }, "field_width");
   refuses(
       p, [](auto& q) { q.field_length = 0.15; }, "field_length");
   refuses(

@@ -27,10 +27,10 @@ struct GuardLimits {
   double reference_energy = 0;  ///< J
   /// Deepest overlap of two spheres over the smaller radius, -. A contact law is meant for a
   /// few per cent; at 1 the smaller sphere's centre reaches the other's surface and no law
-  /// holds. Deeper than half a radius already happens in the ship's CI smoke case (h = 0.13 m
-  /// at 1 m/s: 0.51 at t = 0.32 s, the ice crushed at the bow), a finding still to diagnose,
-  /// so the guard stops only at 1.
-  double max_overlap = 1.0;
+  /// holds. The one case seen above half a radius (0.51, the ship's CI smoke case in 0.13 m ice
+  /// at 1 m/s) was a vice of the set-up, a free strip 0.66 r wide between the hull and the held
+  /// side band, which ShipLevelIce::check now refuses; with 1.2 r the same run stays below 0.09.
+  double max_overlap = 0.5;
   /// Box the live elements' centres must stay in, m (lo > hi on an axis: that axis unchecked).
   double lo[3] = {1, 1, 1}, hi[3] = {0, 0, 0};
 };

@@ -225,10 +225,17 @@ struct ShipLevelIce {
     const auto box = geometry::bounding_box(hull);
     const double band = p.edge_hold ? hold_band(p) : 0.0;
     const double beam = box.hi.y - box.lo.y;
-    if (!(p.field_width > beam + 2 * band))
+    // Held sides also need free ice between them and the hull, at least one sphere across:
+    // narrower, the hull drives elements straight into ice that cannot move, a vice no contact
+    // law is meant for (seen: a 0.03 m strip, 0.66 r, beside a 0.2 m beam in 0.13 m ice squeezed
+    // two spheres to an overlap of 0.5 r at 1 m/s). The physical scale is larger: the pieces the
+    // bow breaks turn on edge along the hull (Lindqvist 1989's submersion term) and need about h.
+    const double strip = p.edge_hold ? 2 * p.radius : 0.0;
+    if (!(p.field_width > beam + 2 * (band + strip)))
       fail("field_width = " + num(p.field_width) + " m leaves no channel for the hull's beam " + num(beam) +
-           " m between the held side bands of " + num(band) + " m each; allowed range (" + num(beam + 2 * band) +
-           ", inf) m (the beam and both bands)");
+           " m between the held side bands of " + num(band) + " m each" +
+           (p.edge_hold ? " and a free strip one sphere across (" + num(strip) + " m) beside the hull" : "") +
+           "; allowed range (" + num(beam + 2 * (band + strip)) + ", inf) m");
     if (!(box.lo.z < -ice_draft(p) + p.thickness && box.hi.z > -ice_draft(p)))
       fail("the hull (z from " + num(box.lo.z) + " to " + num(box.hi.z) +
            " m) does not cut the ice's thickness; the ice lies at z in [" + num(-ice_draft(p)) + ", " +
