@@ -298,6 +298,30 @@ TEST_CASE("malformed STL files are refused naming the file and the line or trian
     CHECK(has(msg, "inf.stl"));
     CHECK(has(msg, "triangle 1: the y coordinate of vertex 2 is inf; expected a finite number"));
   }
+  SUBCASE("huge coordinate in ASCII: refused by size, not as a zero-area triangle") {
+    // (1e300)^2 overflows: the area test would see inf / inf and call the triangle degenerate.
+    const auto msg =
+        read_error(ascii_file("huge.stl", head + "vertex 0 0 0\nvertex 1e300 0 0\nvertex 0 1e300 0\n" + tail));
+    CHECK(has(msg, "huge.stl"));
+    CHECK(has(msg, "line 2 (facet 0)"));
+    CHECK(has(msg, "the x coordinate of vertex 2 is 1e+300 m"));
+    CHECK(has(msg, "allowed range [-1e+07, 1e+07] m"));
+    CHECK(!has(msg, "zero area"));
+  }
+  SUBCASE("huge coordinate in binary") {
+    auto tris = tetra;
+    tris[2][8] = -3e8f;  // triangle 2, vertex 3, z: 300 000 km
+    const std::string path = dir.file("huge_binary.stl");
+    write_bytes(path, binary_stl("icedem test", tris));
+    const auto msg = read_error(path);
+    CHECK(has(msg, "huge_binary.stl"));
+    CHECK(has(msg, "triangle 2: the z coordinate of vertex 3 is -3e+08 m"));
+  }
+  SUBCASE("coordinates at the limit are read") {
+    const std::string path = ascii_file(
+        "large.stl", head + "vertex 0 0 0\nvertex 1e7 0 0\nvertex 0 -1e7 0\n" + tail);
+    CHECK(icedem::geometry::read_stl(path).triangles.size() == 1);
+  }
   SUBCASE("zero-area triangle") {
     const auto msg = read_error(ascii_file("flat.stl", head + "vertex 0 0 0\nvertex 1 0 0\nvertex 2 0 0\n" + tail));
     CHECK(has(msg, "flat.stl"));

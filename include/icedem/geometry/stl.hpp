@@ -32,6 +32,11 @@ namespace icedem::geometry {
 /// that are meant to be shared and never two vertices a CAD model keeps apart.
 inline constexpr double stl_weld_relative_tolerance = 1e-9;
 
+/// The largest coordinate magnitude an STL may hold, m: 1e7 m is more than the Earth's radius
+/// (6.4e6 m), so a larger one is a wrong unit or a corrupt file; below it every product the
+/// mesh checks form (edge cross products, squared lengths: up to about 1e29 m^4) stays finite.
+inline constexpr double stl_max_coordinate = 1e7;
+
 namespace detail {
 
 /// A facet's corners before welding, with where it came from (ASCII line of its 'facet'
@@ -73,10 +78,18 @@ inline TriangleMesh weld_stl(const StlSoup& soup, std::string name, const std::s
     stl_fail(path, soup.ascii ? "no facets between 'solid' and 'endsolid'; expected at least one facet"
                               : "the header announces 0 triangles; expected at least one");
   }
+  static constexpr std::array<const char*, 3> axis{"x", "y", "z"};
   math::Vec3<double> lo = soup.corners[0][0], hi = lo;
-  for (const auto& tri : soup.corners) {
-    for (const auto& p : tri) {
+  for (std::size_t t = 0; t < soup.corners.size(); ++t) {
+    for (int c = 0; c < 3; ++c) {
+      const auto& p = soup.corners[t][c];
       for (int k = 0; k < 3; ++k) {
+        if (!(std::abs(p[k]) <= stl_max_coordinate)) {
+          stl_fail(path, stl_origin(soup, t) + ": the " + axis[k] + " coordinate of vertex " + std::to_string(c + 1) +
+                             " is " + format_number(p[k]) + " m, beyond the " + format_number(stl_max_coordinate) +
+                             " m a structure can reach; allowed range [-" + format_number(stl_max_coordinate) + ", " +
+                             format_number(stl_max_coordinate) + "] m (is the file in metres?)");
+        }
         lo[k] = std::min(lo[k], p[k]);
         hi[k] = std::max(hi[k], p[k]);
       }
