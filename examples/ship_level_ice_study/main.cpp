@@ -7,13 +7,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "../bonded_ice_config.hpp"
 #include "icedem/io/csv.hpp"
+#include "icedem/io/file.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/io/plot.hpp"
 #include "icedem/scenarios/cone_parameter_study.hpp"
@@ -79,8 +79,9 @@ int main(int argc, char** argv) try {
   const std::filesystem::path dir = sp.output_dir;
   std::filesystem::create_directories(dir);
   // study.csv by hand: its scale and backend columns are text, which CsvWriter does not write.
-  std::ofstream table(dir / "study.csv");
-  table << "h_m,v_m_per_s,scale,spheres,dt_s,mean_N,std_N,lindqvist_N,riska_N,far_field_fraction,backend\n";
+  // Rewritten whole after each case (io::write_text_file), so a study stopped or a disk filled
+  // midway leaves the table of the cases done, never half a row.
+  std::string table = "h_m,v_m_per_s,scale,spheres,dt_s,mean_N,std_N,lindqvist_N,riska_N,far_field_fraction,backend\n";
   auto num = [](double x) {
     char b[32];
     return std::string(b, std::to_chars(b, b + sizeof b, x).ptr);
@@ -93,10 +94,10 @@ int main(int argc, char** argv) try {
     const auto s = Ship::run(sim, p);
     out.push_back(s);
     bad += !(s.broken > 0 && s.resistance.mean > 0);
-    table << num(p.thickness) << ',' << num(p.speed) << ',' << sp.scale << ',' << s.spheres << ',' << num(s.dt) << ','
-          << num(s.resistance.mean) << ',' << num(s.resistance.std_dev) << ',' << num(s.lindqvist) << ','
-          << num(s.riska) << ',' << num(s.far_field_fraction) << ',' << examples::backend_label() << '\n';
-    table.flush();
+    table += num(p.thickness) + ',' + num(p.speed) + ',' + sp.scale + ',' + std::to_string(s.spheres) + ',' +
+             num(s.dt) + ',' + num(s.resistance.mean) + ',' + num(s.resistance.std_dev) + ',' + num(s.lindqvist) +
+             ',' + num(s.riska) + ',' + num(s.far_field_fraction) + ',' + examples::backend_label() + '\n';
+    io::write_text_file(dir / "study.csv", table);
   }
   // The same numbers by speed (one column set per thickness) and by thickness (per speed), for
   // the plots: DEM as points, the formulas as lines through the same cases.

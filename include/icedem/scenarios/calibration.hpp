@@ -8,12 +8,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "icedem/io/file.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/scenarios/three_point_bending.hpp"
 #include "icedem/scenarios/uniaxial_compression.hpp"
@@ -209,19 +209,21 @@ struct Calibration {
                  s.compressive_strength, s.flexural_strength, s.run_time});
       }
     }
-    std::ofstream cfg(dir / "calibrated.cfg");
     const Step& last = out.steps.back();
-    cfg << "# icedem calibration (virtual ice laboratory) at D/L = " << p.d_over_l << ", " << p.packing.packing
-        << " packing, E matched from " << p.modulus_from << ", sigma_f from the " << p.strength_from << " stress\n"
-        << "# targets: E = " << p.youngs_modulus << " Pa, sigma_c = " << p.compressive_strength
-        << " Pa, sigma_f = " << p.flexural_strength << " Pa; achieved: E = " << last.youngs_modulus
-        << " Pa, sigma_c = " << last.compressive_strength << " Pa, sigma_f = " << last.flexural_strength << " Pa\n"
-        << "# keys as in level_ice_cone (read with --config); use spheres of diameter D = D/L x ice thickness\n";
-    cfg.precision(10);
-    cfg << "bond_modulus = " << out.ice.bond_modulus << "\nstiffness_ratio = " << out.ice.stiffness_ratio
-        << "\nradius_multiplier = " << out.ice.radius_multiplier << "\ntensile_strength = " << out.ice.tensile_strength
-        << "\nshear_strength = " << out.ice.shear_strength << "\nflexural_strength = " << last.flexural_strength
-        << "\nyoungs_modulus = " << last.youngs_modulus << "\n";
+    io::write_file_atomically(dir / "calibrated.cfg", [&](std::ostream& cfg) {
+      cfg << "# icedem calibration (virtual ice laboratory) at D/L = " << p.d_over_l << ", " << p.packing.packing
+          << " packing, E matched from " << p.modulus_from << ", sigma_f from the " << p.strength_from << " stress\n"
+          << "# targets: E = " << p.youngs_modulus << " Pa, sigma_c = " << p.compressive_strength
+          << " Pa, sigma_f = " << p.flexural_strength << " Pa; achieved: E = " << last.youngs_modulus
+          << " Pa, sigma_c = " << last.compressive_strength << " Pa, sigma_f = " << last.flexural_strength << " Pa\n"
+          << "# keys as in level_ice_cone (read with --config); use spheres of diameter D = D/L x ice thickness\n";
+      cfg.precision(10);
+      cfg << "bond_modulus = " << out.ice.bond_modulus << "\nstiffness_ratio = " << out.ice.stiffness_ratio
+          << "\nradius_multiplier = " << out.ice.radius_multiplier
+          << "\ntensile_strength = " << out.ice.tensile_strength << "\nshear_strength = " << out.ice.shear_strength
+          << "\nflexural_strength = " << last.flexural_strength << "\nyoungs_modulus = " << last.youngs_modulus
+          << "\n";
+    });
     return out;
   }
 

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -414,7 +413,8 @@ struct SizeEffectStudy {
     const fs::path data = dir / "plot_data";
     fs::create_directories(data);
     std::vector<Fit> fits;
-    std::ofstream fcsv(dir / "fits.csv");
+    // fits.csv whole or not at all, after the loop (io::write_file_atomically).
+    std::ostringstream fcsv;
     fcsv << "quantity,slope_Pa,intercept_Pa,r2,points,slope_over_intercept\n" << std::setprecision(10);
     for (const auto& q : qs) {
       std::vector<double> x, y;
@@ -456,6 +456,7 @@ struct SizeEffectStudy {
       plot.series.push_back({line, "D_over_L", "value", buf, io::PlotStyle::lines});
       io::plot_png(plot);
     }
+    io::write_text_file(dir / "fits.csv", fcsv.str());
     return fits;
   }
 

@@ -18,6 +18,7 @@
 #include "icedem/analysis/fit.hpp"
 #include "icedem/contact/material.hpp"
 #include "icedem/core/types.hpp"
+#include "icedem/io/file.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/math/constants.hpp"
 #include "icedem/math/vec3.hpp"
@@ -360,10 +361,7 @@ inline std::optional<Specimen> read_cached_packing(const std::filesystem::path& 
 
 /// Writes the packing beside its cache file and renames it over: a reader never sees half a file.
 inline void write_cached_packing(const std::filesystem::path& file, const Specimen& s) {
-  std::filesystem::create_directories(file.parent_path());
-  const auto tmp = std::filesystem::path(file.string() + ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary);
+  io::write_file_atomically(file, [&](std::ostream& out) {
     const std::uint64_t n = s.size();
     const double meta[3] = {s.solid_fraction, s.max_overlap, s.bond_gap};
     out.write("icedemP1", 8);
@@ -372,10 +370,7 @@ inline void write_cached_packing(const std::filesystem::path& file, const Specim
     out.write(reinterpret_cast<const char*>(s.radius.data()), std::streamsize(n * sizeof(double)));
     out.write(reinterpret_cast<const char*>(meta), sizeof meta);
     out.write(reinterpret_cast<const char*>(&s.sweeps), sizeof s.sweeps);
-    out.flush();
-    if (!out) throw std::runtime_error("packing cache: cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, file);
+  });
 }
 
 }  // namespace detail
