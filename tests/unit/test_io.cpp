@@ -18,6 +18,7 @@
 #include "icedem/io/file.hpp"
 #include "icedem/io/plot.hpp"
 #include "icedem/io/progress.hpp"
+#include "icedem/probes/progress.hpp"
 #include "icedem/io/vtk.hpp"
 #include "support/doctest_config.hpp"
 
@@ -468,6 +469,29 @@ TEST_CASE("progress lines: format, rate limit, speed and time left") {
   CHECK(os.str() == "done  t = 90 / 90 s  180000 steps in 0:01:40  (1800 steps/s)\n");
 
   CHECK_THROWS_AS(io::ProgressReporter(os, 0.0), std::invalid_argument);
+}
+
+TEST_CASE("progress: the first line with its time left comes within 10 s of wall time, polled every step") {
+  // The decision alone: a pure function of the wall time now and at the last line.
+  CHECK_FALSE(io::ProgressReporter::line_due(1.9, 0.0, 2.0));
+  CHECK(io::ProgressReporter::line_due(2.0, 0.0, 2.0));
+  CHECK(io::ProgressReporter::line_due(9.0, 7.0, 2.0));
+  CHECK_FALSE(io::ProgressReporter::line_due(5.0, 5.0, 0.0));  // no second line at the same instant
+  // The probe is looked at after every step, whatever the records' interval, so a run whose
+  // record interval takes minutes still prints its first line min_interval_s (2 s) in.
+  std::ostringstream os;
+  icedem::probes::Progress probe(os, 100.0);
+  CHECK(icedem::probe_steps(probe, 1e-5) == 1);
+  // Steps of 0.3 s of wall time each, 1e-5 s simulated: the line comes at step 7 (2.1 s),
+  // with a time left, long before a record every 1000 steps (300 s) would have looked.
+  io::ProgressReporter r(os, 100.0);
+  CHECK_FALSE(r.update_at(0.0, 0.0, 0));
+  std::uint64_t first = 0;
+  for (std::uint64_t k = 1; k <= 1000 && first == 0; ++k)
+    if (r.update_at(0.3 * double(k), 1e-5 * double(k), k)) first = k;
+  CHECK(first == 7);
+  CHECK(0.3 * double(first) <= 10.0);
+  CHECK(os.str().find("left ~ ?") == std::string::npos);
 }
 
 TEST_CASE("gnuplot script names columns by header; missing gnuplot returns false") {

@@ -44,14 +44,22 @@ class ProgressReporter {
       base_ = {wall_s, sim_time, step};
       return false;
     }
+    if (!line_due(wall_s, base_.wall, min_interval_s_)) return false;
     const double dt_wall = wall_s - base_.wall;
-    if (dt_wall < min_interval_s_ || dt_wall <= 0.0) return false;
     const double steps_per_s = static_cast<double>(step >= base_.step ? step - base_.step : 0) / dt_wall;
     const double sim_rate = (sim_time - base_.sim) / dt_wall;  // simulated s per wall s
     const double left = sim_rate > 0.0 ? (t_end_ - sim_time) / sim_rate : -1.0;
     os_ << format_line(sim_time, t_end_, steps_per_s, left) << '\n' << std::flush;
     base_ = {wall_s, sim_time, step};
     return true;
+  }
+
+  /// Whether a line is due at wall time wall_s (s), the previous line (or the baseline, the
+  /// first update) at last_s: once min_interval_s has passed. Called after every step (the
+  /// probe in probes/progress.hpp polls each step), the first line with its time left comes
+  /// min_interval_s (2 s) after stepping starts, however long a record interval takes.
+  [[nodiscard]] static bool line_due(double wall_s, double last_s, double min_interval_s) {
+    return wall_s - last_s >= min_interval_s && wall_s > last_s;
   }
 
   /// Prints the closing line: `done  t = 90 / 90 s  123456 steps in 0:01:23  (1487 steps/s)`.

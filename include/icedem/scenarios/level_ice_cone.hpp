@@ -607,7 +607,7 @@ struct LevelIceCone {
                        double(load.moment.y), double(load.moment.z), double(s.broken_bond_count()),
                        double(e.kinetic_translation + e.kinetic_rotation), intact_length(t)});
         }};
-    probes::Progress progress(log, p.t_end, p.sample_every);
+    probes::Progress progress(log, p.t_end);
     probes::Checkpoints checkpoints{.path = checkpoint,
                                     .seconds = p.sample_every,
                                     .checkpoint_every = p.checkpoint_every,

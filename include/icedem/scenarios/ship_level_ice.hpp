@@ -505,7 +505,7 @@ struct ShipLevelIce {
                                rows.row(row);
                                note_row(row);
                              }};
-    probes::Progress progress(log, t_end, p.sample_every);
+    probes::Progress progress(log, t_end);
     probes::Checkpoints checkpoints{.path = dir / "checkpoint.bin",
                                     .seconds = p.sample_every,
                                     .checkpoint_every = p.checkpoint_every,
