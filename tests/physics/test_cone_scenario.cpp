@@ -73,6 +73,39 @@ TEST_CASE("cone scenario: a feed, bands and a sink that cannot work are refused 
   CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("sink_distance"), io::ParameterError);
 }
 
+TEST_CASE("cone scenario: run times with no record, no frame, too many steps or a far too small dt are refused") {
+  auto p = small("icedem_cone_bad_times");
+  p.sample_every = 0.15;  // = t_end: no record before the end
+  CHECK_THROWS_WITH_AS(Cone::build<Config>(p),
+                       doctest::Contains("sample_every = 0.15 s gives no record before t_end = 0.15 s; allowed range "
+                                         "(0, 0.15) s"),
+                       io::ParameterError);
+  p = small("icedem_cone_bad_times");
+  p.frame_every = 0.2;
+  CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("frame_every = 0.2 s gives no frame after the first"),
+                       io::ParameterError);
+  p = small("icedem_cone_bad_times");
+  p.checkpoint_every = 1.0;  // above t_end: no checkpoint, as with 0; allowed
+  CHECK_NOTHROW(Cone::check(p));
+  p = small("icedem_cone_bad_times");
+  p.dt = 1e-12;  // 1.5e11 steps to t_end = 0.15 s
+  CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("dt = 1e-12 s needs 1.5e+11 steps"),
+                       io::ParameterError);
+  // Within the step count but below min_dt_fraction of the critical step: refused once the
+  // critical step is known, before the first step, with that step in the message.
+  p = small("icedem_cone_bad_times");
+  p.dt = 1e-9;
+  try {
+    (void)Cone::build<Config>(p);
+    FAIL("build accepted dt = 1e-9 s");
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find("time step dt = 1e-09 s is far below the critical time step") != std::string::npos);
+    CHECK(what.find("allowed range [") != std::string::npos);
+  }
+}
+
 TEST_CASE("cone scenario: a fed sheet takes its reservoir's ice into the domain as it drifts") {
   auto p = small("icedem_cone_fed");
   p.feed_length = 0.3;

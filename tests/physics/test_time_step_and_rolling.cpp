@@ -194,7 +194,7 @@ TEST_CASE("time step: a given step above the critical one is refused with the re
     const std::string what = e.what();
     CHECK(what.find("time step dt") != std::string::npos);
     CHECK(what.find("critical time step") != std::string::npos);
-    CHECK(what.find("allowed range (0, ") != std::string::npos);
+    CHECK(what.find("allowed range [") != std::string::npos);
     CHECK(what.find("bonded network") != std::string::npos);
   }
   // Exactly the critical step is accepted.
@@ -202,6 +202,32 @@ TEST_CASE("time step: a given step above the critical one is refused with the re
   auto ok = bonded_pair(s, 0.01);
   CHECK_NOTHROW(ok.initialize());
   CHECK(ok.dt() == crit);
+}
+
+TEST_CASE("time step: a given step far below the critical one is refused with the critical step and range") {
+  Settings<T> s;
+  s.gravity = {0, 0, 0};
+  auto probe = bonded_pair(s, 0.01);
+  probe.initialize();
+  const double crit = probe.critical_time_step();
+  s.dt = 0.99 * detail::min_dt_fraction * crit;  // a typo's step: over 1000 times the steps needed
+  auto sim = bonded_pair(s, 0.01);
+  try {
+    sim.initialize();
+    FAIL("initialize() accepted dt far below the critical step");
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find("time step dt") != std::string::npos);
+    CHECK(what.find("far below the critical time step") != std::string::npos);
+    CHECK(what.find("more than 1000 times the steps it needs") != std::string::npos);
+    CHECK(what.find("allowed range [") != std::string::npos);
+  }
+  // The floor itself is accepted.
+  s.dt = detail::min_dt_fraction * crit;
+  auto ok = bonded_pair(s, 0.01);
+  CHECK_NOTHROW(ok.initialize());
+  CHECK(ok.dt() == detail::min_dt_fraction * crit);
 }
 
 TEST_CASE("bad set-up is refused before any work, naming the parameter") {

@@ -7,9 +7,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace icedem {
+
+/// The most steps a run may count: bonds record the step of their break in 32 bits
+/// (BondColumns::break_step, engine/state.hpp) with all ones meaning intact, so a step past
+/// 2^32 - 2 would date breaks wrongly or mark a broken bond intact. 4.3e9 steps are 12 hours
+/// at 1e5 steps/s; the longest bundled case (the full-scale ship) needs about 1e7.
+inline constexpr std::uint64_t max_run_steps = 0xfffffffeull;
 
 /// Where a run stands when a probe is called.
 struct RunClock {
@@ -69,6 +78,9 @@ std::uint64_t probe_steps(const P& probe, double dt) {
 /// Probes are called in the order given, so one that reads what an earlier one changed sees it.
 template <class Sim, class... Probes>
 RunOutcome run_to_step(Sim& sim, std::uint64_t last, Probes&... probes) {
+  if (last > max_run_steps)
+    throw std::invalid_argument("a run to step " + std::to_string(last) + " is longer than a run can count (" +
+                                std::to_string(max_run_steps) + " steps: bonds date their breaks in 32 bits)");
   const double dt = double(sim.dt());
   RunOutcome out;
   out.first_step = sim.step_count();
@@ -119,10 +131,21 @@ RunOutcome run_to_step(Sim& sim, std::uint64_t last, Probes&... probes) {
   return out;
 }
 
-/// Runs sim from its current step to ceil(t_end / dt) steps (run_to_step).
+/// Runs sim from its current step to ceil(t_end / dt) steps (run_to_step). Throws
+/// std::invalid_argument, before any step, when that is more than max_run_steps (a cast of a
+/// larger or non-finite double to an integer is undefined).
 template <class Sim, class... Probes>
 RunOutcome run_until(Sim& sim, double t_end, Probes&... probes) {
-  return run_to_step(sim, static_cast<std::uint64_t>(std::ceil(t_end / double(sim.dt()))), probes...);
+  const double steps = std::ceil(t_end / double(sim.dt()));
+  if (!(steps <= double(max_run_steps))) {
+    char b[256];
+    std::snprintf(b, sizeof b,
+                  "t_end = %.6g s at dt = %.6g s needs %.6g steps, more than a run can count (%.6g: bonds date "
+                  "their breaks in 32 bits); allowed t_end up to %.6g s at this dt",
+                  t_end, double(sim.dt()), steps, double(max_run_steps), double(max_run_steps) * double(sim.dt()));
+    throw std::invalid_argument(b);
+  }
+  return run_to_step(sim, static_cast<std::uint64_t>(steps), probes...);
 }
 
 }  // namespace icedem

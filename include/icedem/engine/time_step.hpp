@@ -102,17 +102,30 @@ CriticalStep critical_step(const TimeStepInputs<BondParams, T>& in) {
   return {crit, limit};
 }
 
-/// The step of a run: settings.dt when it is set (refused above the critical step), else
-/// dt_safety x critical; refused too when an absorbing band would be unstable at it.
+/// The smallest step a user may set, as a fraction of the critical step: a run at a thousandth
+/// of it takes more than 1000 times the steps it needs (the automatic step is dt_safety = 0.4 of
+/// it), which is a typo (dt = 1e-12 for 1e-5 s), not a choice any result needs.
+inline constexpr double min_dt_fraction = 1e-3;
+
+/// The step of a run: settings.dt when it is set (refused above the critical step or below
+/// min_dt_fraction of it), else dt_safety x critical; refused too when an absorbing band would
+/// be unstable at it.
 template <class T>
 T chosen_step(const Settings<T>& settings, T critical, const std::string& limit) {
   T dt;
   if (settings.dt > T(0)) {
-    if (settings.dt > critical) {
+    // No floor where nothing limits the step (a lone element: the critical step is infinite).
+    const double lowest = std::isfinite(double(critical)) ? min_dt_fraction * double(critical) : 0.0;
+    if (settings.dt > critical || double(settings.dt) < lowest) {
       std::ostringstream msg;
-      msg << "time step dt = " << settings.dt << " s is above the critical time step " << critical << " s set by the "
-          << limit << "; allowed range (0, " << critical
-          << "] s. Use a smaller dt, or dt = 0 for dt_safety x critical.";
+      msg << "time step dt = " << settings.dt << " s is "
+          << (settings.dt > critical ? "above the critical time step " : "far below the critical time step ")
+          << critical << " s set by the " << limit;
+      if (settings.dt <= critical)
+        msg << " (below " << min_dt_fraction << " of it the run takes more than " << 1 / min_dt_fraction
+            << " times the steps it needs)";
+      msg << "; allowed range [" << lowest << ", " << critical
+          << "] s. Use a dt in that range, or dt = 0 for dt_safety x critical.";
       throw std::invalid_argument(msg.str());
     }
     dt = settings.dt;

@@ -137,6 +137,7 @@ struct LevelIceCone {
       fail("neck_diameter = " + num(p.neck_diameter) + " m must be below diameter = " + num(p.diameter) +
            " m (allowed range (0, diameter))");
     level_ice::check_layers(p);
+    p.check_times(p.t_end, p.frame_every);
     if (p.sheet_width < p.diameter)
       fail("sheet_width = " + num(p.sheet_width) + " m is narrower than the cone diameter " + num(p.diameter) +
            " m: the sheet would not load the whole structure; allowed range [diameter, inf)");

@@ -3,8 +3,12 @@
 // the scenario's top level, and the keys a resumed run may change.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <string>
 
+#include "icedem/engine/run.hpp"
 #include "icedem/io/params.hpp"
 
 namespace icedem::scenarios {
@@ -40,6 +44,30 @@ struct RunParams {
     return key == "t_end" || key == "resume" || key == "wall_limit" || key == "checkpoint_every" ||
            key == "frame_every" || key == "output_dir" || key == "packing.cache";
   }
+  /// Combinations of the run's times that no single range can express, refused before any work
+  /// (io::ParameterError naming the key and its allowed range): a sampling interval that gives
+  /// no record before t_end (s), a frame interval that gives no frame after the first, an
+  /// explicit dt that needs more steps than a run can count (max_run_steps). checkpoint_every
+  /// above t_end is allowed: the run then writes none, as with 0.
+  void check_times(double t_end, double frame_every) const {
+    auto num = [](double x) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.6g", x);
+      return std::string(b);
+    };
+    auto fail = [](const std::string& m) { throw io::ParameterError(m); };
+    if (!(sample_every < t_end))
+      fail("sample_every = " + num(sample_every) + " s gives no record before t_end = " + num(t_end) +
+           " s; allowed range (0, " + num(t_end) + ") s");
+    if (frame_every > t_end)
+      fail("frame_every = " + num(frame_every) + " s gives no frame after the first before t_end = " + num(t_end) +
+           " s; allowed range (0, " + num(t_end) + "] s, or 0 for no frames");
+    if (dt > 0 && !(t_end / dt <= double(max_run_steps)))
+      fail("dt = " + num(dt) + " s needs " + num(t_end / dt) + " steps to t_end = " + num(t_end) +
+           " s, more than a run can count (" + num(double(max_run_steps)) + "); allowed range [" +
+           num(t_end / double(max_run_steps)) + ", critical] s, or dt = 0 for dt_safety x critical");
+  }
+
   /// Those keys, for messages.
   static constexpr const char* run_control_keys = "t_end, wall_limit, checkpoint_every, frame_every and output_dir";
 };

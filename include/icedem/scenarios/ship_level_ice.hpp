@@ -234,6 +234,7 @@ struct ShipLevelIce {
            " m) does not cut the ice's thickness; the ice lies at z in [" + num(-ice_draft(p)) + ", " +
            num(p.thickness - ice_draft(p)) + "] m: check hull.draft and hull.depth (or the STL's axes)");
     const Layout l = layout(p, hull);
+    p.check_times(end_time(p, l), p.frame_every);
     if (!(p.field_length > l.bow_in_ice))
       fail("field_length = " + num(p.field_length) + " m is not longer than the bow in the ice, " + num(l.bow_in_ice) +
            " m: the whole bow is never in the ice; allowed range (" + num(l.bow_in_ice) + ", inf) m");
