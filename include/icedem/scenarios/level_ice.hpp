@@ -6,11 +6,16 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "icedem/analysis/design_codes.hpp"
+#include "icedem/bonds/parallel_bond.hpp"
+#include "icedem/contact/hertz_mindlin.hpp"
 #include "icedem/contact/material.hpp"
+#include "icedem/engine/memory.hpp"
 #include "icedem/engine/settings.hpp"
+#include "icedem/math/constants.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/scenarios/floating_sheet.hpp"
 #include "icedem/scenarios/ice_sheet.hpp"
@@ -146,10 +151,56 @@ inline void check_layers(const LevelIceParams& ice) {
   }
 }
 
+/// Spheres in a sheet of ice over length x width (m), from its volume, the packing's solid
+/// fraction and the mean sphere volume, without placing them: HCP and the jittered lattice at
+/// their densest, pi / (3 sqrt 2) = 0.7405 (an upper bound: the box's faces cut whole rows off);
+/// random at its target, radii uniform in r (1 +- s) having the mean cube r^3 (1 + s^2).
+inline double sheet_spheres(const LevelIceParams& ice, double length, double width) {
+  const auto& q = ice.packing;
+  const bool random = q.packing == "random";
+  const double phi = random ? q.solid_fraction : math::pi<double> / (3 * std::sqrt(2.0));
+  const double spread = random ? q.size_spread : 0.0;
+  const double sphere = 4.0 / 3.0 * math::pi<double> * std::pow(ice.radius, 3) * (1 + spread * spread);
+  return phi * length * width * ice.thickness / sphere;
+}
+
+/// Bonds and contact-pair capacity per sphere of a bonded sheet, for the memory estimate: an
+/// HCP sphere has 12 touching neighbours (6 bonds each), the random sheet packing of the cone's
+/// default case 4.7 (2841 spheres, 13 294 bonds, tolerance 0.7 r). The contact list holds the
+/// unbonded candidates within the skin, which grow as bonds break into contacts: counted as many.
+inline constexpr double sheet_bonds_per_sphere = 6.0;
+inline constexpr double sheet_pairs_per_sphere = 6.0;
+
+/// Refuses, before the packing is generated, a sheet whose model would not fit the host's
+/// memory (engine/memory.hpp: the cone's and the ship's Config, double with parallel bonds and
+/// Hertz-Mindlin; host backends keep the columns in host memory, a .cu build on the device).
+/// Throws io::ParameterError naming the sheet's size and radius.
+inline void check_sheet_memory(const LevelIceParams& ice, double length, double width,
+                               std::optional<double> available = available_host_bytes()) {
+  const double n = sheet_spheres(ice, length, width);
+#if defined(__CUDACC__)
+  constexpr bool device_is_host = false;
+#else
+  constexpr bool device_is_host = true;
+#endif
+  const auto e =
+      estimate_memory<double, bonds::ParallelBond<double>::State, contact::HertzMindlin<double>::History>(
+          {.elements = n, .bonds = sheet_bonds_per_sphere * n, .pairs = sheet_pairs_per_sphere * n},
+          device_is_host);
+  char what[200], advice[300];
+  std::snprintf(what, sizeof what, "a sheet of %.6g m x %.6g m x %.6g m holds about %.3g spheres of radius %.6g m",
+                length, width, ice.thickness, n, ice.radius);
+  std::snprintf(advice, sizeof advice,
+                "make the sheet smaller or the spheres larger (radius): the count goes as length x width x "
+                "thickness / radius^3");
+  if (auto m = memory_shortfall(e.host_bytes, available, what, advice)) throw io::ParameterError(*m);
+}
+
 /// The sheet of `ice` over [x0, x0 + length] x [y0, y0 + width], floating at its draft under
-/// still water at z = 0.
+/// still water at z = 0; refused first when its model would not fit the memory (check_sheet_memory).
 inline FloatingSheet sheet(const LevelIceParams& ice, const WaterParams& water, double x0, double y0, double length,
                            double width) {
+  check_sheet_memory(ice, length, width);
   return floating_sheet(x0, y0, length, width, ice.thickness, ice.radius, ice.packing, ice.ice_density,
                         water.water_density, 0);
 }

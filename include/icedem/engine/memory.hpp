@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+// The memory a model needs, counted from the columns of engine/state.hpp before anything is
+// allocated, and a check against the memory the machine has, so that a model too large for it
+// is refused with its size instead of dying in std::bad_alloc minutes into the build.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "icedem/core/types.hpp"
+#include "icedem/engine/walls.hpp"
+#include "icedem/math/vec3.hpp"
+#include "icedem/water/water.hpp"
+
+namespace icedem {
+
+/// What sizes a model.
+struct ModelCounts {
+  double elements = 0;        ///< spheres (or bodies)
+  double bonds = 0;           ///< parallel bonds
+  double pairs = 0;           ///< contact-pair capacity: candidates within cutoff + skin, bonded pairs excluded
+  double wall_triangles = 0;  ///< triangles of all walls
+};
+
+/// Bytes per element, bond, contact pair and wall triangle of the backend's columns, for scalar
+/// T, bond state BondState and contact history History: each term one column of
+/// engine/state.hpp or neighbor/pair_list.hpp.
+template <class T, class BondState, class History>
+struct ColumnBytes {
+  using V3 = math::Vec3<T>;
+  /// ElementColumns: x, v, w, f, t, f_ext, x_ref (7 Vec3), radius, mass, inv_mass, inv_inertia
+  /// (4 T), material, flags, water_cell; the cell index: key, sorted id, and a cell's begin and
+  /// end (at most one cell per element); the rows by element of the contact list and its
+  /// previous copy (offset, offset_j each), of the bonds (offset, offset_j) and of the wall
+  /// contacts and their previous copy (offset, old_offset).
+  static constexpr std::size_t element = 7 * sizeof(V3) + 4 * sizeof(T) + sizeof(unsigned) + sizeof(unsigned char) +
+                                         sizeof(WaterCell<T>) + sizeof(CellId) + 3 * sizeof(Index) +
+                                         8 * sizeof(PairIndex);
+  /// BondColumns: i, j, by_j, state, out (force, torque_i, energy), the contact history of a
+  /// broken bond's pair, break_step (32 bits), break_point.
+  static constexpr std::size_t bond = 2 * sizeof(Index) + sizeof(PairIndex) + sizeof(BondState) + 2 * sizeof(V3) +
+                                      sizeof(T) + sizeof(History) + sizeof(std::uint32_t) + sizeof(V3);
+  /// ContactColumns: rows i, j, by_j and those of the previous rebuild, history and
+  /// old_history, out (force, torque_i, energy).
+  static constexpr std::size_t pair =
+      2 * (2 * sizeof(Index) + sizeof(PairIndex)) + 2 * sizeof(History) + 2 * sizeof(V3) + sizeof(T);
+  /// WallColumns: reference and current placement, wall_of, and about one entry of the wall's
+  /// triangle grid.
+  static constexpr std::size_t triangle = 2 * sizeof(Triangle<T>) + 2 * sizeof(unsigned);
+  /// The host's copies while a model is built and initialised (engine/model.hpp: x, v, w, f_ext,
+  /// radius, material, flags, water cell; initialize(): mass, inv_mass, inv_inertia), and the
+  /// builder's packing (centre, radius and water cell in double) before it is added.
+  static constexpr std::size_t host_element = 4 * sizeof(V3) + sizeof(T) + sizeof(unsigned) + sizeof(unsigned char) +
+                                              sizeof(WaterCell<T>) + 3 * sizeof(T) + sizeof(math::Vec3<double>) +
+                                              sizeof(double) + sizeof(WaterCell<double>);
+  /// The host's bond list (two ids) and initialize()'s rows of ends and states.
+  static constexpr std::size_t host_bond = 2 * sizeof(Index) + 2 * sizeof(Index) + sizeof(BondState);
+};
+
+/// Bytes a model needs: on the host (its build copies, and the columns too where the backend
+/// keeps them in host memory: Serial, Omp) and on the device (the columns).
+struct MemoryEstimate {
+  double host_bytes = 0;
+  double device_bytes = 0;
+};
+
+/// The estimate for counts n with the column sizes of ColumnBytes<T, BondState, History>;
+/// device_is_host for the backends whose vectors live in host memory.
+template <class T, class BondState, class History>
+MemoryEstimate estimate_memory(const ModelCounts& n, bool device_is_host) {
+  using B = ColumnBytes<T, BondState, History>;
+  const double device = n.elements * double(B::element) + n.bonds * double(B::bond) + n.pairs * double(B::pair) +
+                        n.wall_triangles * double(B::triangle);
+  const double host = n.elements * double(B::host_element) + n.bonds * double(B::host_bond);
+  return {device_is_host ? host + device : host, device};
+}
+
+/// The host memory available to a new process, bytes: MemAvailable of /proc/meminfo (Linux);
+/// none where it cannot be read (then nothing is checked).
+inline std::optional<double> available_host_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kib = 0;
+  std::string unit;
+  while (in >> key >> kib) {
+    std::getline(in, unit);
+    if (key == "MemAvailable:") return kib * 1024.0;
+  }
+  return std::nullopt;
+}
+
+/// The refusal for a model of `needed` host bytes on a machine with `available` bytes, or none
+/// when it fits (or available is unknown): "the model needs about X GB of host memory (what),
+/// this machine has Y GB available; advice".
+inline std::optional<std::string> memory_shortfall(double needed, std::optional<double> available,
+                                                   const std::string& what, const std::string& advice) {
+  if (!available || !(needed > *available)) return std::nullopt;
+  char b[160];
+  std::snprintf(b, sizeof b, "the model needs about %.3g GB of host memory (", needed / 1e9);
+  std::string m = b;
+  m += what;
+  std::snprintf(b, sizeof b, "), this machine has %.3g GB available (MemAvailable, /proc/meminfo); ",
+                *available / 1e9);
+  return m + b + advice;
+}
+
+/// Throws std::invalid_argument with memory_shortfall's message when the estimate's host bytes
+/// exceed the available memory.
+inline void require_memory(const MemoryEstimate& e, const std::string& what, const std::string& advice,
+                           std::optional<double> available = available_host_bytes()) {
+  if (auto m = memory_shortfall(e.host_bytes, available, what, advice)) throw std::invalid_argument(*m);
+}
+
+}  // namespace icedem

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+// Limits checked before any work: the run's times (no record, no frame, too many steps) and the
+// memory a model needs against the memory the machine has.
+#include <optional>
+#include <string>
+
+#include "icedem/engine/memory.hpp"
+#include "icedem/scenarios/level_ice.hpp"
+#include "icedem/scenarios/run_params.hpp"
+#include "support/doctest_config.hpp"
+
+using namespace icedem;
+
+namespace {
+
+std::string refusal(const scenarios::RunParams& r, double t_end, double frame_every) {
+  try {
+    r.check_times(t_end, frame_every);
+  } catch (const io::ParameterError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("run times: a record interval, frame interval or dt that gives no record, no frame or too many steps") {
+  scenarios::RunParams r;
+  CHECK(refusal(r, 2.0, 0.1).empty());  // the defaults: a record each 1 ms
+  r.sample_every = 3;
+  CHECK(refusal(r, 2.0, 0.0) == "sample_every = 3 s gives no record before t_end = 2 s; allowed range (0, 2) s");
+  r.sample_every = 2;  // the first record would be at t_end itself: refused too
+  CHECK(refusal(r, 2.0, 0.0).find("sample_every = 2 s") == 0);
+  r = {};
+  CHECK(refusal(r, 2.0, 2.0).empty());  // a frame at the start and one at the end
+  CHECK(refusal(r, 2.0, 2.5) ==
+        "frame_every = 2.5 s gives no frame after the first before t_end = 2 s; allowed range (0, 2] s, or 0 for no "
+        "frames");
+  r.checkpoint_every = 10;  // none before the end, as with 0: allowed
+  CHECK(refusal(r, 2.0, 0.0).empty());
+  r = {};
+  r.dt = 1e-12;
+  const std::string m = refusal(r, 2.0, 0.0);
+  CHECK(m.find("dt = 1e-12 s needs 2e+12 steps to t_end = 2 s, more than a run can count (4.29497e+09)") == 0);
+  CHECK(m.find("allowed range [4.65661e-10, critical] s") != std::string::npos);
+  r.dt = 1e-9;  // 2e9 steps: countable (below 1e-3 of the critical step it is refused later)
+  CHECK(refusal(r, 2.0, 0.0).empty());
+}
+
+TEST_CASE("memory: bytes per element and bond from the columns, and the refusal names the need and the machine") {
+  using B = ColumnBytes<double, bonds::ParallelBond<double>::State, contact::HertzMindlin<double>::History>;
+  // 7 Vec3 + 4 doubles + material + flags + water cell (3 doubles) + cell key, id, begin, end
+  // + 8 row offsets = 168 + 32 + 4 + 1 + 24 + 16 + 32.
+  CHECK(B::element == 7 * 24 + 4 * 8 + 4 + 1 + 24 + 4 * 4 + 8 * 4);
+  CHECK(B::bond > sizeof(bonds::ParallelBond<double>::State));
+  const ModelCounts n{.elements = 1e6, .bonds = 5e6, .pairs = 5e6, .wall_triangles = 1000};
+  const auto host = estimate_memory<double, bonds::ParallelBond<double>::State,
+                                    contact::HertzMindlin<double>::History>(n, true);
+  const auto cuda = estimate_memory<double, bonds::ParallelBond<double>::State,
+                                    contact::HertzMindlin<double>::History>(n, false);
+  CHECK(host.device_bytes == cuda.device_bytes);
+  CHECK(host.host_bytes == doctest::Approx(cuda.host_bytes + cuda.device_bytes));
+  CHECK(host.host_bytes > 1e9);  // a million bonded spheres take over a gigabyte
+  CHECK(host.host_bytes < 5e9);
+
+  CHECK_FALSE(memory_shortfall(1e9, 2e9, "x", "y"));
+  CHECK_FALSE(memory_shortfall(1e12, std::nullopt, "x", "y"));  // /proc/meminfo unreadable: not checked
+  const auto m = memory_shortfall(812e9, 12.3e9, "a sheet", "make the sheet smaller");
+  REQUIRE(m);
+  CHECK(*m ==
+        "the model needs about 812 GB of host memory (a sheet), this machine has 12.3 GB available (MemAvailable, "
+        "/proc/meminfo); make the sheet smaller");
+  CHECK_THROWS_AS(require_memory({2e9, 2e9}, "x", "y", 1e9), std::invalid_argument);
+  CHECK_NOTHROW(require_memory({2e9, 2e9}, "x", "y", std::nullopt));
+  // On Linux the machine's memory is read; a positive number of bytes.
+  if (const auto avail = available_host_bytes()) CHECK(*avail > 0);
+}
+
+TEST_CASE("memory: a sheet too large for the machine is refused before its packing is generated") {
+  scenarios::LevelIceParams ice;  // h = 0.15 m, r = 0.02 m, random packing at solid fraction 0.55
+  // The cone's default sheet, 1.2 m x 1 m, holds 2841 spheres (its log line): the estimate
+  // from the volume, the solid fraction and the mean sphere volume is that count within 1 %.
+  CHECK(scenarios::level_ice::sheet_spheres(ice, 1.2, 1.0) == doctest::Approx(2841).epsilon(0.01));
+  CHECK_NOTHROW(scenarios::level_ice::check_sheet_memory(ice, 1.2, 1.0, 16e9));
+  // sheet_width = 1e6 m: 5.9e9 spheres, terabytes.
+  std::string what;
+  try {
+    scenarios::level_ice::check_sheet_memory(ice, 2.5, 1e6, 16e9);
+  } catch (const io::ParameterError& e) {
+    what = e.what();
+  }
+  INFO(what);
+  CHECK(what.find("the model needs about") == 0);
+  CHECK(what.find("a sheet of 2.5 m x 1e+06 m x 0.15 m holds about 5.92e+09 spheres of radius 0.02 m") !=
+        std::string::npos);
+  CHECK(what.find("this machine has 16 GB available") != std::string::npos);
+  CHECK(what.find("make the sheet smaller or the spheres larger (radius)") != std::string::npos);
+  // Unknown memory: not checked, and no allocation happens here either way.
+  CHECK_NOTHROW(scenarios::level_ice::check_sheet_memory(ice, 2.5, 1e6, std::nullopt));
+}
