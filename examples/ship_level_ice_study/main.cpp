@@ -95,8 +95,8 @@ int main(int argc, char** argv) try {
     out.push_back(s);
     bad += !(s.broken > 0 && s.resistance.mean > 0);
     table += num(p.thickness) + ',' + num(p.speed) + ',' + sp.scale + ',' + std::to_string(s.spheres) + ',' +
-             num(s.dt) + ',' + num(s.resistance.mean) + ',' + num(s.resistance.std_dev) + ',' + num(s.lindqvist) +
-             ',' + num(s.riska) + ',' + num(s.far_field_fraction) + ',' + examples::backend_label() + '\n';
+             num(s.dt) + ',' + num(s.resistance.mean) + ',' + num(s.resistance.std_dev) + ',' + num(s.lindqvist) + ',' +
+             num(s.riska) + ',' + num(s.far_field_fraction) + ',' + examples::backend_label() + '\n';
     io::write_text_file(dir / "study.csv", table);
   }
   // The same numbers by speed (one column set per thickness) and by thickness (per speed), for

@@ -99,7 +99,8 @@ TEST_CASE("ship in level ice: bad input is refused with the parameter's name and
   refuses(
       p, [](auto& q) { q.thickness = 0.09; }, "thickness");
   refuses(
-      p, [](auto& q) { q.sample_every = 5; }, "sample_every = 5 s gives no record before t_end = ");  // t_end = 0: its end
+      p, [](auto& q) { q.sample_every = 5; },
+      "sample_every = 5 s gives no record before t_end = ");  // t_end = 0: its end
   refuses(
       p, [](auto& q) { q.dt = 1e-13; }, "dt = 1e-13 s needs");
   refuses(

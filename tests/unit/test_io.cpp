@@ -18,8 +18,8 @@
 #include "icedem/io/file.hpp"
 #include "icedem/io/plot.hpp"
 #include "icedem/io/progress.hpp"
-#include "icedem/probes/progress.hpp"
 #include "icedem/io/vtk.hpp"
+#include "icedem/probes/progress.hpp"
 #include "support/doctest_config.hpp"
 
 namespace io = icedem::io;

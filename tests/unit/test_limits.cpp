@@ -54,10 +54,10 @@ TEST_CASE("memory: bytes per element and bond from the columns, and the refusal 
   CHECK(B::element == 7 * 24 + 4 * 8 + 4 + 1 + 24 + 4 * 4 + 8 * 4);
   CHECK(B::bond > sizeof(bonds::ParallelBond<double>::State));
   const ModelCounts n{.elements = 1e6, .bonds = 5e6, .pairs = 5e6, .wall_triangles = 1000};
-  const auto host = estimate_memory<double, bonds::ParallelBond<double>::State,
-                                    contact::HertzMindlin<double>::History>(n, true);
-  const auto cuda = estimate_memory<double, bonds::ParallelBond<double>::State,
-                                    contact::HertzMindlin<double>::History>(n, false);
+  const auto host =
+      estimate_memory<double, bonds::ParallelBond<double>::State, contact::HertzMindlin<double>::History>(n, true);
+  const auto cuda =
+      estimate_memory<double, bonds::ParallelBond<double>::State, contact::HertzMindlin<double>::History>(n, false);
   CHECK(host.device_bytes == cuda.device_bytes);
   CHECK(host.host_bytes == doctest::Approx(cuda.host_bytes + cuda.device_bytes));
   CHECK(host.host_bytes > 1e9);  // a million bonded spheres take over a gigabyte

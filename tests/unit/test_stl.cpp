@@ -318,8 +318,7 @@ TEST_CASE("malformed STL files are refused naming the file and the line or trian
     CHECK(has(msg, "triangle 2: the z coordinate of vertex 3 is -3e+08 m"));
   }
   SUBCASE("coordinates at the limit are read") {
-    const std::string path = ascii_file(
-        "large.stl", head + "vertex 0 0 0\nvertex 1e7 0 0\nvertex 0 -1e7 0\n" + tail);
+    const std::string path = ascii_file("large.stl", head + "vertex 0 0 0\nvertex 1e7 0 0\nvertex 0 -1e7 0\n" + tail);
     CHECK(icedem::geometry::read_stl(path).triangles.size() == 1);
   }
   SUBCASE("zero-area triangle") {

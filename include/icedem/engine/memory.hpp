@@ -104,8 +104,7 @@ inline std::optional<std::string> memory_shortfall(double needed, std::optional<
   std::snprintf(b, sizeof b, "the model needs about %.3g GB of host memory (", needed / 1e9);
   std::string m = b;
   m += what;
-  std::snprintf(b, sizeof b, "), this machine has %.3g GB available (MemAvailable, /proc/meminfo); ",
-                *available / 1e9);
+  std::snprintf(b, sizeof b, "), this machine has %.3g GB available (MemAvailable, /proc/meminfo); ", *available / 1e9);
   return m + b + advice;
 }
 

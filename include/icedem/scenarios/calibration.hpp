@@ -221,8 +221,7 @@ struct Calibration {
       cfg << "bond_modulus = " << out.ice.bond_modulus << "\nstiffness_ratio = " << out.ice.stiffness_ratio
           << "\nradius_multiplier = " << out.ice.radius_multiplier
           << "\ntensile_strength = " << out.ice.tensile_strength << "\nshear_strength = " << out.ice.shear_strength
-          << "\nflexural_strength = " << last.flexural_strength << "\nyoungs_modulus = " << last.youngs_modulus
-          << "\n";
+          << "\nflexural_strength = " << last.flexural_strength << "\nyoungs_modulus = " << last.youngs_modulus << "\n";
     });
     return out;
   }

@@ -15,8 +15,8 @@
 #include "icedem/contact/material.hpp"
 #include "icedem/engine/memory.hpp"
 #include "icedem/engine/settings.hpp"
-#include "icedem/math/constants.hpp"
 #include "icedem/io/params.hpp"
+#include "icedem/math/constants.hpp"
 #include "icedem/scenarios/floating_sheet.hpp"
 #include "icedem/scenarios/ice_sheet.hpp"
 
@@ -183,10 +183,8 @@ inline void check_sheet_memory(const LevelIceParams& ice, double length, double 
 #else
   constexpr bool device_is_host = true;
 #endif
-  const auto e =
-      estimate_memory<double, bonds::ParallelBond<double>::State, contact::HertzMindlin<double>::History>(
-          {.elements = n, .bonds = sheet_bonds_per_sphere * n, .pairs = sheet_pairs_per_sphere * n},
-          device_is_host);
+  const auto e = estimate_memory<double, bonds::ParallelBond<double>::State, contact::HertzMindlin<double>::History>(
+      {.elements = n, .bonds = sheet_bonds_per_sphere * n, .pairs = sheet_pairs_per_sphere * n}, device_is_host);
   char what[200], advice[300];
   std::snprintf(what, sizeof what, "a sheet of %.6g m x %.6g m x %.6g m holds about %.3g spheres of radius %.6g m",
                 length, width, ice.thickness, n, ice.radius);
