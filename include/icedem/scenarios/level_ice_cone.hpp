@@ -137,6 +137,7 @@ struct LevelIceCone {
       fail("neck_diameter = " + num(p.neck_diameter) + " m must be below diameter = " + num(p.diameter) +
            " m (allowed range (0, diameter))");
     level_ice::check_layers(p);
+    p.check_times(p.t_end, p.frame_every);
     if (p.sheet_width < p.diameter)
       fail("sheet_width = " + num(p.sheet_width) + " m is narrower than the cone diameter " + num(p.diameter) +
            " m: the sheet would not load the whole structure; allowed range [diameter, inf)");
@@ -607,7 +608,7 @@ struct LevelIceCone {
                        double(load.moment.y), double(load.moment.z), double(s.broken_bond_count()),
                        double(e.kinetic_translation + e.kinetic_rotation), intact_length(t)});
         }};
-    probes::Progress progress(log, p.t_end, p.sample_every);
+    probes::Progress progress(log, p.t_end);
     probes::Checkpoints checkpoints{.path = checkpoint,
                                     .seconds = p.sample_every,
                                     .checkpoint_every = p.checkpoint_every,
