@@ -27,14 +27,9 @@ icedem_add_test_exe(icedem_unit SOURCES ${ICEDEM_UNIT_SOURCES})
 icedem_add_test_exe(icedem_physics_serial SOURCES ${ICEDEM_PHYSICS_SOURCES}
                     BACKEND ::icedem::backends::Serial)
 if(ICEDEM_HAVE_OPENMP)
-  # The OpenMP build runs the tests whose passes have parallel structure worth checking (pair
-  # and bond rows, wall rows, reductions, rebuilds) and the bit-for-bit comparison with Serial;
-  # every physics test on Omp doubles CI's compile time for the same functors.
-  set(ICEDEM_OMP_PHYSICS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_determinism.cpp
-      ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_neighbor.cpp ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_walls.cpp
-      ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_water.cpp ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_floating_sheet.cpp
-      ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_reservoir.cpp ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_ship_level_ice.cpp
-      ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_shape_seam.cpp)
+  # Every physics test body runs on Omp as well as on Serial: the same functors threaded over
+  # rows must meet the same references (test_determinism.cpp also compares the two bit for bit).
+  set(ICEDEM_OMP_PHYSICS_SOURCES ${ICEDEM_PHYSICS_SOURCES})
   icedem_add_test_exe(icedem_physics_omp SOURCES ${ICEDEM_OMP_PHYSICS_SOURCES}
                       BACKEND ::icedem::backends::Omp LIBS icedem::omp)
   # Small test systems spend their time in OpenMP barriers; spinning threads on a loaded
