@@ -336,6 +336,15 @@ struct Checkpoint {
     mix_all(s.elements_.radius);
     mix_all(s.elements_.mass);
     if constexpr (Sim::geometry_row) mix_all(s.geometry_);  // the shape's rows (plain scalars)
+    // The shape's table by content, array by array (its values, never the pointers of its
+    // view): equal for tables built alike wherever they lie in memory.
+    if constexpr (Sim::tabled) {
+      s.h_table_.zip(s.h_table_, [&](const auto& column, const auto&) {
+        const std::uint64_t count = column.size();
+        mix(&count, sizeof count);
+        mix(column.data(), column.size() * sizeof(column[0]));
+      });
+    }
     // The flags as built: release and retire change them during the run (state, checkpointed).
     {
       const std::uint64_t count = s.h_flags_.size();

@@ -33,6 +33,7 @@ struct ElementPass {
   T local_damping;
   T dt;
   const typename Shape::Geometry* geometry = nullptr;  // oriented shapes: their rows (their water)
+  shapes::table_view_t<Shape> table{};                 // the shape's table (shapes::TabledShape)
 
   /// Element i as the lower end of its pairs (force and torque as stored) and as the upper
   /// end (the opposite force, torque (xi - x_lower) x F - torque_lower: see PairOut).
@@ -87,9 +88,10 @@ struct ElementPass {
       if (water.enabled) {
         const shapes::Body<T, typename Shape::Geometry> body{x, e.q[i], geometry[i], m};
         PanelWater<T> pw(water, -gravity.z, x, v, w);
-        Shape::wetted_faces(body, water.level,
-                            [&](T area, const math::Vec3<T>& n, const math::Vec3<T>& c) { pw.face(area, n, c); });
-        const WaterLoad<T> wl = pw.load(Shape::buoyancy_scale(body.geometry));
+        shapes::wetted_faces_of<Shape>(
+            table, body, water.level,
+            [&](T area, const math::Vec3<T>& n, const math::Vec3<T>& c) { pw.face(area, n, c); });
+        const WaterLoad<T> wl = pw.load(shapes::buoyancy_scale_of<Shape>(table, body.geometry));
         f += wl.force;
         t += wl.moment;
       }

@@ -112,10 +112,12 @@ ICEDEM_HD ICEDEM_INLINE void element_contact(const ElementView<T>& e, Index i, I
 /// history its key held at the last step (from rest for a new key), and the points' forces,
 /// torques and energies are summed in emission order into the pair's slot p: no atomics, the
 /// same sum on every backend. The K history slots of the pair are `slots`; a key the shape no
-/// longer emits leaves its history behind. A shape emits at most K points (its contract).
+/// longer emits leaves its history behind. A shape emits at most K points (its contract). A
+/// shape with a table reads it through `table` (shapes::TabledShape).
 template <class Shape, class Law, class T>
 ICEDEM_HD ICEDEM_INLINE void element_contacts(const ElementView<T>& e, const typename Shape::Geometry* geometry,
-                                              Index i, Index j, neighbor::KeyedHistory<typename Law::History>* slots,
+                                              const shapes::table_view_t<Shape>& table, Index i, Index j,
+                                              neighbor::KeyedHistory<typename Law::History>* slots,
                                               const MaterialTable<T>& materials, const Law& law, T dt,
                                               const PairOut<T>& out, PairIndex p) {
   constexpr int K = Shape::max_contacts_per_pair;
@@ -129,22 +131,23 @@ ICEDEM_HD ICEDEM_INLINE void element_contacts(const ElementView<T>& e, const typ
   const auto& pm = materials(e.material[i], e.material[j]);
   const shapes::Body<T, typename Shape::Geometry> bi{xi, e.q[i], geometry[i], e.mass[i]},
       bj{xj, e.q[j], geometry[j], e.mass[j]};
-  Shape::pair_contacts(bi, bj, [&](unsigned key, const contact::ContactGeometry<T>& g, const math::Vec3<T>& point) {
-    if (n == K || !(g.overlap > T(0))) return;
-    typename Law::History h{};
-    for (int k = 0; k < K; ++k)
-      if (old[k].key == key + 1u) {
-        h = old[k].history;
-        break;
-      }
-    const math::Vec3<T> ai = point - xi, aj = point - xj;
-    const contact::RelativeMotion<T> rel{(vj + math::cross(wj, aj)) - (vi + math::cross(wi, ai)), wj - wi};
-    const contact::ContactForce<T> cf = law(pm, g, rel, h, dt);
-    next[n++] = Slot{h, key + 1u};
-    force += cf.force;
-    torque_i += math::cross(ai, cf.force) + cf.moment;
-    energy += cf.energy;
-  });
+  shapes::pair_contacts_of<Shape>(
+      table, bi, bj, [&](unsigned key, const contact::ContactGeometry<T>& g, const math::Vec3<T>& point) {
+        if (n == K || !(g.overlap > T(0))) return;
+        typename Law::History h{};
+        for (int k = 0; k < K; ++k)
+          if (old[k].key == key + 1u) {
+            h = old[k].history;
+            break;
+          }
+        const math::Vec3<T> ai = point - xi, aj = point - xj;
+        const contact::RelativeMotion<T> rel{(vj + math::cross(wj, aj)) - (vi + math::cross(wi, ai)), wj - wi};
+        const contact::ContactForce<T> cf = law(pm, g, rel, h, dt);
+        next[n++] = Slot{h, key + 1u};
+        force += cf.force;
+        torque_i += math::cross(ai, cf.force) + cf.moment;
+        energy += cf.energy;
+      });
   for (int k = 0; k < K; ++k) slots[k] = next[k];
   out.force[p] = force;
   out.torque_i[p] = torque_i;
@@ -169,13 +172,14 @@ struct ContactPass {
   T dt;
   Law law;
   const typename Shape::Geometry* geometry = nullptr;  // per element; shapes whose row is not the radius
+  shapes::table_view_t<Shape> table{};                 // the shape's table (shapes::TabledShape)
 
   ICEDEM_HD void operator()(PairIndex p) const {
     if constexpr (K == 1)
       element_contact<Shape>(e, pairs.i[p], pairs.j[p], pairs.history[p], materials, law, dt, out, p);
     else
-      element_contacts<Shape>(e, geometry, pairs.i[p], pairs.j[p], pairs.history + std::size_t(p) * K, materials, law,
-                              dt, out, p);
+      element_contacts<Shape>(e, geometry, table, pairs.i[p], pairs.j[p], pairs.history + std::size_t(p) * K, materials,
+                              law, dt, out, p);
   }
 };
 

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <thrust/copy.h>
@@ -70,10 +71,27 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
   using BondParams = typename BondLaw::Params;
   template <class U>
   using vec = typename Backend::template vector<U>;
+  /// Whether the shape has a table shared by its elements (shapes::TabledShape: a polyhedron's
+  /// cores), and the view of it that its functions read (shapes::NoTable for the others).
+  static constexpr bool tabled = shapes::TabledShape<Shape>;
+  using TableView = shapes::table_view_t<Shape>;
 
   explicit Simulation(Settings<T> settings = {}) : settings_(settings) {}
 
   // ---- building (host) -------------------------------------------------------------------
+
+  /// Hands the simulation its shape's table (shapes::TabledShape: a DilatedPolyhedron's cores),
+  /// before any element is added: an element's bounding radius, at add_element, and its mass
+  /// properties, at initialize(), come from the entry its row names. The simulation owns it,
+  /// uploads it at initialize() and fingerprints it by content in its checkpoints.
+  template <class S = Shape>
+  requires shapes::TabledShape<S>
+  void set_shape_table(typename S::Table table) {
+    Base::require_building("set_shape_table");
+    if (!h_x_.empty())
+      throw std::logic_error("set_shape_table: call it before add_element (the elements' radii come from the table)");
+    h_table_ = std::move(table);
+  }
 
   using Base::add_element;
   /// Adds an element of a shape with its own geometry row (a box, a polyhedron): centroid x (m),
@@ -82,7 +100,11 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
   /// and the rebuild reach use.
   Index add_element(const V3& x, const Geometry& g, unsigned material, const V3& v = {}, const V3& w = {},
                     const math::Quat<T>& q = {}) requires geometry_row {
-    const Index k = Base::add_element(x, Shape::bounding_radius(g), material, v, w);
+    if constexpr (tabled)
+      if (!Shape::valid_row(host_table_view(), g))
+        throw std::invalid_argument(
+            "add_element: the geometry row names no entry of the shape table (set_shape_table first)");
+    const Index k = Base::add_element(x, shapes::bounding_radius_of<Shape>(host_table_view(), g), material, v, w);
     h_geometry_.resize(k);  // elements added by radius alone are refused at initialize()
     h_geometry_.push_back(g);
     ++geometry_rows_;
@@ -155,12 +177,12 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
     for (Index k = 0; k < n_; ++k) {
       const T rho = T(materials_[h_mat_[k]].density);
       if constexpr (Shape::oriented) {
-        const auto mp = Shape::mass_properties(h_geometry_[k], rho);
+        const auto mp = shapes::mass_properties_of<Shape>(host_table_view(), h_geometry_[k], rho);
         mass[k] = mp.mass;
         inv_principal[k] = {T(1) / mp.inertia.x, T(1) / mp.inertia.y, T(1) / mp.inertia.z};
         inv_inertia[k] = std::max({inv_principal[k].x, inv_principal[k].y, inv_principal[k].z});
       } else {
-        const auto mp = Shape::mass_properties(shape_row(k), rho);
+        const auto mp = shapes::mass_properties_of<Shape>(host_table_view(), shape_row(k), rho);
         mass[k] = mp.mass;
         inv_inertia[k] = T(1) / mp.inertia;
       }
@@ -185,6 +207,8 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
       elements_.inv_principal = inv_principal;
     }
     if constexpr (geometry_row) geometry_ = h_geometry_;
+    if constexpr (tabled)
+      h_table_.zip(table_, [](const auto& host, auto& backend) { detail::from_host(backend, host); });
     if (!h_cell_.empty()) {
       h_cell_.resize(n_);
       elements_.water_cell = h_cell_;
@@ -465,6 +489,21 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
     if (!built_) throw std::logic_error("call initialize() before stepping");
   }
 
+  /// The shape table's view on the host (for the radii and mass properties) and on the backend
+  /// (for the passes); NoTable for a shape without one.
+  TableView host_table_view() const {
+    if constexpr (tabled)
+      return h_table_.view([](const auto& v) { return v.data(); });
+    else
+      return {};
+  }
+  TableView table_view() {
+    if constexpr (tabled)
+      return table_.view([](auto& v) { return detail::raw(v); });
+    else
+      return {};
+  }
+
   /// Element k's geometry row as the shape reads it (a sphere's: its radius).
   Geometry shape_row(Index k) const {
     if constexpr (geometry_row)
@@ -730,7 +769,8 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
                                                                 .out = contacts_.out.view(),
                                                                 .dt = dt,
                                                                 .law = Law{},
-                                                                .geometry = detail::raw(geometry_)});
+                                                                .geometry = detail::raw(geometry_),
+                                                                .table = table_view()});
     if constexpr (BondLaw::enabled) {
       launch(bonds_.size(), detail::BondPass<BondLaw, Shape, Law, T>{.e = ev,
                                                                      .bonds = bonds_.view(),
@@ -749,7 +789,8 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
                                                  .time = time_,
                                                  .dt = dt,
                                                  .law = Law{},
-                                                 .geometry = detail::raw(geometry_)});
+                                                 .geometry = detail::raw(geometry_),
+                                                 .table = table_view()});
     }
     launch(n_, detail::ElementPass<Shape, Integrator, T>{.e = ev,
                                                          .contacts = contacts_.gather(),
@@ -762,7 +803,8 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
                                                          .gravity = settings_.gravity,
                                                          .local_damping = settings_.local_damping,
                                                          .dt = dt,
-                                                         .geometry = detail::raw(geometry_)});
+                                                         .geometry = detail::raw(geometry_),
+                                                         .table = table_view()});
   }
 
   Settings<T> settings_;
@@ -785,6 +827,23 @@ class Simulation : public Model<typename P::scalar, typename P::bond> {
   neighbor::CellIndex<Backend, T> cells_;
   detail::ContactColumns<Backend, PairSlot, T> contacts_;
   vec<Geometry> geometry_;  // the shape's row of each element, when it is not the radius
+  // the shape's table (shapes::TabledShape): as handed over, and its copy on the backend
+  struct NoColumns {
+    template <class Other, class F>
+    void zip(Other&, F&&) const {}
+  };
+  template <class S, bool = shapes::TabledShape<S>>
+  struct ColumnsOf {
+    using host = NoColumns;
+    using backend = NoColumns;
+  };
+  template <class S>
+  struct ColumnsOf<S, true> {
+    using host = typename S::Table;
+    using backend = typename S::template Columns<vec>;
+  };
+  typename ColumnsOf<Shape>::host h_table_;
+  typename ColumnsOf<Shape>::backend table_;
   detail::BondColumns<Backend, BondState, History, T> bonds_;
   detail::WallColumns<Backend, History, T> walls_;
 

@@ -29,6 +29,7 @@ struct WallPass {
   T dt;
   Law law;
   const typename Shape::Geometry* geometry = nullptr;             // oriented shapes: their rows
+  shapes::table_view_t<Shape> table{};                            // the shape's table (shapes::TabledShape)
   static constexpr int slots = shapes::wall_spheres_of<Shape>();  // history slots per row
 
   /// The contact of row entry q (closest point `point`, squared distance d2, on `feature`) is
@@ -80,7 +81,7 @@ struct WallPass {
       walls.element_torque[q] = {};
     }
     const shapes::Body<T, typename Shape::Geometry> body{x, e.q[i], geometry[i], m};
-    Shape::wall_contact_spheres(body, [&](unsigned s, const math::Vec3<T>& c, T rs) {
+    shapes::wall_contact_spheres_of<Shape>(table, body, [&](unsigned s, const math::Vec3<T>& c, T rs) {
       const T r2 = rs * rs;
       auto slot = [&](PairIndex q) -> typename Law::History& { return walls.history[std::size_t(q) * slots + s]; };
       for (PairIndex q = begin; q < end; ++q) {

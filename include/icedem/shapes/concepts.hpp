@@ -5,8 +5,10 @@
 
 #include <concepts>
 #include <type_traits>
+#include <vector>
 
 #include "icedem/contact/concepts.hpp"
+#include "icedem/core/macros.hpp"
 #include "icedem/math/quat.hpp"
 
 namespace icedem::shapes {
@@ -30,6 +32,44 @@ struct Body {
   T mass;
 };
 
+/// The table view of a shape without a table (a sphere, the test rounded box): nothing.
+struct NoTable {};
+
+/// The host vectors a shape's table is held in before the engine uploads it.
+template <class U>
+using HostVector = std::vector<U>;
+
+/// A shape with a table: host data shared by all its elements (a polyhedron's packed convex
+/// cores), which a geometry row names by index. `S::template Columns<Vec>` holds the table's
+/// arrays in vectors of Vec (HostVector on the host, the backend's vector in the engine), with
+/// `a.zip(b, f)` calling f(a's array, b's array) for each array in a fixed order (the upload,
+/// the checkpoint's fingerprint by content) and `a.view(raw)` the trivially copyable
+/// `S::TableView` of plain pointers and counts (raw(vector) -> its data pointer), which the
+/// engine hands to every function below that a kernel calls, the same on host and GPU.
+/// `S::Table` (a Columns<HostVector>) is what the user builds and Simulation::set_shape_table
+/// takes; `S::valid_row(view, g)` says whether a row names an entry of the table.
+template <class S>
+concept TabledShape = requires {
+  typename S::Table;
+  typename S::TableView;
+}
+&&std::is_trivially_copyable_v<typename S::TableView>&& requires(const typename S::TableView& t,
+                                                                 const typename S::Geometry& g) {
+  { S::valid_row(t, g) } -> std::convertible_to<bool>;
+};
+
+/// The view a shape's functions take: its TableView, or NoTable.
+template <class S>
+struct TableViewOf {
+  using type = NoTable;
+};
+template <TabledShape S>
+struct TableViewOf<S> {
+  using type = typename S::TableView;
+};
+template <class S>
+using table_view_t = typename TableViewOf<S>::type;
+
 /// A Shape names its scalar, its per-element geometry row (`Geometry`; the radius itself, a T,
 /// for spheres, which the engine then stores once), the most contact points one pair can have
 /// (`max_contacts_per_pair`: 1 for spheres, several for boxes and polyhedra, each point with its
@@ -42,15 +82,75 @@ struct Body {
 /// spheres (`wall_contact_spheres`, below) and its water: `wetted_faces(Body, level, emit)`
 /// calling emit(area, outward normal, centroid) for each face of its buoyant hull below the
 /// surface, and `buoyancy_scale(row)`, its volume over the hull's (water/water.hpp PanelWater).
+/// A TabledShape takes its table view first in each of these (`bounding_radius(view, row)`,
+/// `pair_contacts(view, Body, Body, emit)`, ...); the engine calls them all through the
+/// `*_of<S>(view, ...)` functions below, which drop the view (a NoTable) for the others.
 template <class S>
-concept Shape = requires(const typename S::Geometry& g, typename S::scalar rho) {
+concept Shape = requires {
   typename S::scalar;
   typename S::Geometry;
   { S::max_contacts_per_pair } -> std::convertible_to<int>;
   { S::oriented } -> std::convertible_to<bool>;
+}
+&&(requires(const typename S::Geometry& g, typename S::scalar rho) {
   { S::bounding_radius(g) } -> std::convertible_to<typename S::scalar>;
   { S::mass_properties(g, rho) } -> std::same_as<MassProperties<typename S::scalar, S::oriented>>;
-};
+} ||
+   (TabledShape<S> && requires(const table_view_t<S>& t, const typename S::Geometry& g, typename S::scalar rho) {
+     { S::bounding_radius(t, g) } -> std::convertible_to<typename S::scalar>;
+     { S::mass_properties(t, g, rho) } -> std::same_as<MassProperties<typename S::scalar, S::oriented>>;
+   }));
+
+/// Bounding radius of row g, m (the broad phase).
+template <class S>
+ICEDEM_HD typename S::scalar bounding_radius_of(const table_view_t<S>& t, const typename S::Geometry& g) {
+  if constexpr (TabledShape<S>)
+    return S::bounding_radius(t, g);
+  else
+    return S::bounding_radius(g);
+}
+/// Mass properties of row g at density rho (kg/m^3), host.
+template <class S>
+MassProperties<typename S::scalar, S::oriented> mass_properties_of(const table_view_t<S>& t,
+                                                                   const typename S::Geometry& g,
+                                                                   typename S::scalar rho) {
+  if constexpr (TabledShape<S>)
+    return S::mass_properties(t, g, rho);
+  else
+    return S::mass_properties(g, rho);
+}
+/// The contact points of a pair of bodies (Shape::pair_contacts).
+template <class S, class BodyA, class Emit>
+ICEDEM_HD void pair_contacts_of(const table_view_t<S>& t, const BodyA& a, const BodyA& b, Emit&& emit) {
+  if constexpr (TabledShape<S>)
+    S::pair_contacts(t, a, b, emit);
+  else
+    S::pair_contacts(a, b, emit);
+}
+/// The wall spheres of a body (Shape::wall_contact_spheres).
+template <class S, class BodyT, class Emit>
+ICEDEM_HD void wall_contact_spheres_of(const table_view_t<S>& t, const BodyT& b, Emit&& emit) {
+  if constexpr (TabledShape<S>)
+    S::wall_contact_spheres(t, b, emit);
+  else
+    S::wall_contact_spheres(b, emit);
+}
+/// The wetted faces of a body's hull below z = level, m (Shape::wetted_faces).
+template <class S, class BodyT, class Emit>
+ICEDEM_HD void wetted_faces_of(const table_view_t<S>& t, const BodyT& b, typename S::scalar level, Emit&& emit) {
+  if constexpr (TabledShape<S>)
+    S::wetted_faces(t, b, level, emit);
+  else
+    S::wetted_faces(b, level, emit);
+}
+/// The body's volume over its hull's (Shape::buoyancy_scale), dimensionless.
+template <class S>
+ICEDEM_HD typename S::scalar buoyancy_scale_of(const table_view_t<S>& t, const typename S::Geometry& g) {
+  if constexpr (TabledShape<S>)
+    return S::buoyancy_scale(t, g);
+  else
+    return S::buoyancy_scale(g);
+}
 
 /// Spheres through which a shape meets wall triangles (`S::wall_spheres`, emitted by
 /// `S::wall_contact_spheres(Body, emit(key, centre, radius))`): 1 for a sphere (itself); a
