@@ -34,7 +34,8 @@ if(ICEDEM_HAVE_OPENMP)
       ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_neighbor.cpp ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_walls.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_water.cpp ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_floating_sheet.cpp
       ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_reservoir.cpp ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_ship_level_ice.cpp
-      ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_shape_seam.cpp)
+      ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_shape_seam.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_polyhedron_shape.cpp)
   icedem_add_test_exe(icedem_physics_omp SOURCES ${ICEDEM_OMP_PHYSICS_SOURCES}
                       BACKEND ::icedem::backends::Omp LIBS icedem::omp)
   # Small test systems spend their time in OpenMP barriers; spinning threads on a loaded
