@@ -14,9 +14,9 @@
 #include "../bonded_ice_config.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/file.hpp"
+#include "icedem/io/lists.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/io/plot.hpp"
-#include "icedem/scenarios/cone_parameter_study.hpp"
 #include "icedem/scenarios/ship_level_ice.hpp"
 
 using namespace icedem;
@@ -58,9 +58,8 @@ int main(int argc, char** argv) try {
   const auto parsed = io::parse<StudyParams>(argc, argv);
   if (!parsed) return 0;  // --help was asked for and printed
   const auto& sp = *parsed;
-  using Lists = scenarios::ConeParameterStudy;
-  const auto hs = Lists::parse_list(sp.thicknesses, "thicknesses", io::above(0.0).upto(10.0), "m");
-  const auto vs = Lists::parse_list(sp.speeds, "speeds", io::above(0.0).upto(20.0), "m/s");
+  const auto hs = io::parse_list(sp.thicknesses, "thicknesses", io::above(0.0).upto(10.0), "m");
+  const auto vs = io::parse_list(sp.speeds, "speeds", io::above(0.0).upto(20.0), "m/s");
   // Every case is built (and so checked) before the first one runs: a bad combination is refused
   // before any work.
   std::vector<Ship::Params> cases;
