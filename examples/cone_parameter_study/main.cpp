@@ -4,11 +4,11 @@
 #include <iostream>
 
 #include "../bonded_ice_config.hpp"
-#include "icedem/scenarios/cone_parameter_study.hpp"
+#include "study.hpp"
 
 using namespace icedem;
 using Config = examples::BondedIce;
-using Study = scenarios::ConeParameterStudy;
+using Study = examples::ConeParameterStudy;
 
 int main(int argc, char** argv) try {
   const auto parsed = io::parse<Study::Params>(argc, argv);

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Level ice on a cone over a grid of ice thicknesses and drift speeds, beside ISO 19906 and Ralston.
+// The program cone_parameter_study's own code (runs, table, plots, summary), not installed; the
+// case it runs is scenarios/level_ice_cone.hpp, its lists are read by io/lists.hpp.
 #pragma once
 
 #include <algorithm>
@@ -17,20 +19,23 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <string_view>
-#include <system_error>
 #include <vector>
 
 #include "icedem/analysis/design_codes.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/file.hpp"
+#include "icedem/io/lists.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/io/plot.hpp"
 #include "icedem/math/constants.hpp"
 #include "icedem/scenarios/ice_sheet.hpp"
 #include "icedem/scenarios/level_ice_cone.hpp"
 
-namespace icedem::scenarios {
+namespace icedem::examples {
+
+// The study is written in the names of the library's cone case.
+using scenarios::hcp_layers;
+using scenarios::LevelIceCone;
 
 /// Parameter study of level ice on a cone (issue 4, item 6): the LevelIceCone case run for every
 /// ice thickness h x drift speed v, the mean and maximum horizontal load of each run tabulated and
@@ -120,35 +125,6 @@ struct ConeParameterStudy {
     return r;
   }
 
-  /// Numbers of a comma-separated list, each inside allowed; throws io::ParameterError naming the
-  /// key, the entry and the allowed range for an empty, malformed, out-of-range or repeated entry.
-  static std::vector<double> parse_list(const std::string& text, const std::string& key, const io::Range& allowed,
-                                        const std::string& unit) {
-    std::vector<double> out;
-    auto fail = [&](const std::string& why) {
-      throw io::ParameterError("parameter " + key + " = \"" + text + "\": " + why + "; allowed: numbers in " +
-                               allowed.to_string(unit) + " separated by commas");
-    };
-    std::stringstream ss(text);
-    std::size_t n = 0;
-    for (std::string item; std::getline(ss, item, ',');) {
-      ++n;
-      const auto a = item.find_first_not_of(" \t"), b = item.find_last_not_of(" \t");
-      const std::string_view t =
-          a == std::string::npos ? std::string_view{} : std::string_view(item).substr(a, b - a + 1);
-      if (t.empty()) fail("entry " + std::to_string(n) + " is empty");
-      double x = 0;
-      const auto res = std::from_chars(t.data(), t.data() + t.size(), x);
-      if (res.ec != std::errc{} || res.ptr != t.data() + t.size())
-        fail("entry \"" + std::string(t) + "\" is not a number");
-      if (!allowed.contains(x)) fail("entry " + std::string(t) + " is out of range");
-      if (std::find(out.begin(), out.end(), x) != out.end()) fail("entry " + std::string(t) + " is given twice");
-      out.push_back(x);
-    }
-    if (text.empty() || text.back() == ',') fail(out.empty() ? "no entry" : "the list ends with an empty entry");
-    return out;
-  }
-
   /// A number as the shortest text that reads back to it (folder names, CSV cells).
   static std::string num(double x) {
     char buf[32];
@@ -185,8 +161,8 @@ struct ConeParameterStudy {
   /// io::ParameterError naming the parameter (and the case, for a bad combination).
   static std::vector<LevelIceCone::Params> plan(const Params& p) {
     io::validate(p);
-    const auto hs = parse_list(p.thicknesses, "thicknesses", io::above(0.0).upto(10.0), "m");
-    const auto vs = parse_list(p.speeds, "speeds", io::above(0.0).upto(10.0), "m/s");
+    const auto hs = io::parse_list(p.thicknesses, "thicknesses", io::above(0.0).upto(10.0), "m");
+    const auto vs = io::parse_list(p.speeds, "speeds", io::above(0.0).upto(10.0), "m/s");
     // The study sets these per run; a value given for them would be silently ignored.
     const LevelIceCone::Params d = cone_defaults();
     auto owned = [&](bool changed, const std::string& key, const std::string& by) {
@@ -479,4 +455,4 @@ struct ConeParameterStudy {
   }
 };
 
-}  // namespace icedem::scenarios
+}  // namespace icedem::examples
