@@ -4,11 +4,11 @@
 #include <iostream>
 #include <string>
 #include "../bonded_ice_config.hpp"
-#include "icedem/scenarios/size_effect_study.hpp"
+#include "study.hpp"
 
 using namespace icedem;
 using Config = examples::BondedIce;
-using Study = scenarios::SizeEffectStudy;
+using Study = examples::SizeEffectStudy;
 
 int main(int argc, char** argv) try {
   const auto parsed = io::parse<Study::Params>(argc, argv);

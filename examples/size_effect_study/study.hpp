@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The source paper's particle-size study: every Table 1 specimen at several D/L, one table, fits and plots.
+// The program size_effect_study's own code, not installed; its tests are scenarios/uniaxial_compression.hpp
+// and scenarios/three_point_bending.hpp, its fits analysis/fit.hpp.
 #pragma once
 
 #include <algorithm>
@@ -24,7 +26,15 @@
 #include "icedem/scenarios/three_point_bending.hpp"
 #include "icedem/scenarios/uniaxial_compression.hpp"
 
-namespace icedem::scenarios {
+namespace icedem::examples {
+
+// The study is written in the names of the library's laboratory.
+using scenarios::BondedIceParams;
+using scenarios::hcp_specimen;
+using scenarios::PackingParams;
+using scenarios::predicted_size;
+using scenarios::ThreePointBending;
+using scenarios::UniaxialCompression;
 
 /// Size-effect study (source paper sec. 2.1, Table 1, Figs. 3-5): uniaxial compression of
 /// a x a x 2.5 a prisms and three-point bending of b x b x L0 beams, each specimen at several
@@ -485,4 +495,4 @@ struct SizeEffectStudy {
   }
 };
 
-}  // namespace icedem::scenarios
+}  // namespace icedem::examples
