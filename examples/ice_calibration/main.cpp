@@ -4,11 +4,11 @@
 #include <iostream>
 
 #include "../bonded_ice_config.hpp"
-#include "icedem/scenarios/calibration.hpp"
+#include "calibration.hpp"
 
 using namespace icedem;
 using Config = examples::BondedIce;
-using Scenario = scenarios::Calibration;
+using Scenario = examples::Calibration;
 
 int main(int argc, char** argv) try {
   const auto parsed = io::parse<Scenario::Params>(argc, argv);

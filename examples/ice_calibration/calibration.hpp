@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Calibration of the bond micro-parameters against target macro properties E, sigma_c, sigma_f.
+// The program ice_calibration's own code, not installed; its tests are scenarios/uniaxial_compression.hpp
+// and scenarios/three_point_bending.hpp.
 #pragma once
 
 #include <algorithm>
@@ -13,12 +15,19 @@
 #include <string>
 #include <vector>
 
+#include "icedem/io/csv.hpp"
 #include "icedem/io/file.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/scenarios/three_point_bending.hpp"
 #include "icedem/scenarios/uniaxial_compression.hpp"
 
-namespace icedem::scenarios {
+namespace icedem::examples {
+
+// The calibration is written in the names of the library's laboratory.
+using scenarios::BondedIceParams;
+using scenarios::PackingParams;
+using scenarios::ThreePointBending;
+using scenarios::UniaxialCompression;
 
 /// Finds the bond modulus E_b and the bond tensile and shear strengths that give target macro
 /// properties in the virtual laboratory at a given D/L (uniaxial compression of the a x a x H
@@ -246,4 +255,4 @@ struct Calibration {
   }
 };
 
-}  // namespace icedem::scenarios
+}  // namespace icedem::examples
