@@ -69,8 +69,10 @@ struct LevelIceCone {
     /// Ice behind the domain fed into it as the front is consumed, m; 0 = none: the sheet's
     /// last two rows (4 radii) are its drive.
     double feed_length = 0.0;
-    /// Without feed: 0 = the driven rows are rigid, 1 = pushed horizontally only, free to heave
-    /// and turn with the ice (a drive that does not clamp flexural waves).
+    /// Without feed: 0 = the driven rows are rigid, 1 = pushed horizontally only, free to heave.
+    /// Every driven sphere keeps its prescribed horizontal velocity, so the band heaves but
+    /// cannot pitch (its top and bottom would have to move apart in x): a guided edge that
+    /// holds the slope, not a free one. Each sphere still spins freely.
     int drive_free_heave = 0;
     /// Ice that has drifted this far past the cone axis leaves the domain, m; 0 = it stays.
     double sink_distance = 0.0;
@@ -101,7 +103,7 @@ struct LevelIceCone {
       v("feed_length", feed_length, "m", io::at_least(0.0),
         "ice behind the domain fed in as the front is consumed (0 = none)");
       v("drive_free_heave", drive_free_heave, "-", io::at_least(0).upto(1),
-        "without feed: 0 = rigid driven rear rows, 1 = rear rows pushed horizontally, free to heave and turn");
+        "without feed: 0 = rigid driven rear rows, 1 = rear rows pushed horizontally, free to heave (not to pitch)");
       v("sink_distance", sink_distance, "m", io::at_least(0.0),
         "ice this far past the cone axis leaves the domain (0 = never)");
       v("confined", confined, "-", io::at_least(0).upto(1), "1 = frictionless side walls, 0 = free sides");

@@ -95,7 +95,8 @@ struct ShipLevelIce {
     double field_length = 1.0;  ///< ice field along the course, m
     double field_width = 1.0;   ///< ice field across the course, m
     /// The bands along both sides: 0 free, 1 rigid (held in place), 2 horizontal only (free
-    /// to heave and turn, as the ice beside a channel that bends with it).
+    /// to heave, as the ice beside a channel that bends with it; every sphere of the band keeps
+    /// its horizontal place, so the band cannot roll: the edge's slope is held).
     int edge_hold = 1;
     double hold_width = 0.0;           ///< width of each side band, m; 0 = two rows (4 radii)
     double speed = 0.5;                ///< ship speed, m/s
