@@ -93,3 +93,15 @@ if(ICEDEM_HAVE_CUDA)
   add_executable(cone_parameter_study_cuda cone_parameter_study/main_cuda.cu)
   target_link_libraries(cone_parameter_study_cuda PRIVATE icedem::cuda)
 endif()
+
+# Broken ice on a cone (issue "Broken ice as dilated polyhedra"): Voronoi floes in a current.
+icedem_add_example(broken_ice_cone broken_ice_cone/main.cpp)
+if(ICEDEM_BUILD_TESTS)
+  # Smoke run of CI size: 6 floes meet a small cone within 1 s; exit code 0 needs a positive mean Fx.
+  add_test(NAME example_broken_ice_cone_smoke
+           COMMAND broken_ice_cone field_length=0.5 field_width=0.3 floe_size=0.15 diameter=0.2 neck_diameter=0.1
+                   gap=0.01 t_end=1 output_dir=${CMAKE_CURRENT_BINARY_DIR}/smoke_broken_ice)
+  set_tests_properties(example_broken_ice_cone_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  add_test(NAME example_broken_ice_cone_refuses_bad_input COMMAND broken_ice_cone concentration=1.5)
+  set_tests_properties(example_broken_ice_cone_refuses_bad_input PROPERTIES WILL_FAIL TRUE)
+endif()

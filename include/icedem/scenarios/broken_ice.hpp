@@ -1,0 +1,392 @@
+// SPDX-License-Identifier: MIT
+// Broken ice as dilated polyhedra drifting in a current against a conical platform leg (source
+// paper sec. 2.2 and 3.2): Voronoi floes, their load on the structure.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "icedem/engine/run.hpp"
+#include "icedem/engine/simulation.hpp"
+#include "icedem/geometry/convex_core.hpp"
+#include "icedem/geometry/core_table.hpp"
+#include "icedem/geometry/floe_field.hpp"
+#include "icedem/io/csv.hpp"
+#include "icedem/io/params.hpp"
+#include "icedem/math/constants.hpp"
+#include "icedem/probes/basic.hpp"
+#include "icedem/probes/checkpoints.hpp"
+#include "icedem/probes/guard.hpp"
+#include "icedem/probes/progress.hpp"
+#include "icedem/scenarios/level_ice_cone.hpp"
+
+namespace icedem::scenarios {
+
+/// A field of broken ice drifting against a cone. Coordinates as scenarios::LevelIceCone: the
+/// cone axis on z through the origin, still water at z = 0, the current and the ice in +x, so
+/// the ice load on the cone is positive Fx. The floes are the cells of a Voronoi field
+/// (geometry/floe_field.hpp) over x in [front - field_length, front], y in +-field_width / 2,
+/// each a prism core dilated by a sphere of radius r (shapes::DilatedPolyhedron), floating at
+/// its draft and moving with the current; the cone is a static triangle mesh whose summed
+/// contact force is the ice load. Floes are rigid: they slide, turn, ride up and pile, never
+/// break.
+struct BrokenIceCone {
+  /// Every parameter with default, unit and range (io/params.hpp). The defaults are a
+  /// model-basin field (5 cm ice, 0.2 m floes) against the model cone of LevelIceCone
+  /// (D = 0.5 m, 60 deg), a couple of minutes on 2 CPU cores.
+  struct Params {
+    // the floes
+    double thickness = 0.05;        ///< floe thickness h (the dilated floe's, core h - 2 r), m
+    double floe_size = 0.2;         ///< square root of the mean Voronoi cell area, m
+    double concentration = 0.6;     ///< dilated floe area over field area, -
+    double dilation_ratio = 0.1;    ///< dilation radius r over h, -
+    int lloyd = 3;                  ///< Lloyd iterations of the Voronoi seeds (0: Poisson-Voronoi cells)
+    std::uint64_t seed = 1;         ///< seed of the field's std::mt19937_64
+    double field_length = 2.0;      ///< along the drift, m
+    double field_width = 1.2;       ///< across the drift, m
+    double ice_density = 910.0;     ///< kg/m^3 (REFERENCE.md: first-year ice 900-920)
+    double water_density = 1025.0;  ///< kg/m^3
+    double drag_coefficient = 0.5;  ///< pressure drag C_d of a face moving into the water, - (Lu et al. 2011: 0.5-1)
+    double skin_friction = 0.004;   ///< skin friction C_w on wetted faces, - (McPhee 1980: 0.003-0.006)
+    double drift_speed = 0.2;       ///< current U; the floes start drifting with it, m/s
+    double gap = 0.02;              ///< field front to the cone at the floes' bottom, m
+    /// Normal spring of one contact point (linear spring-dashpot), N/m. A number of the model,
+    /// not of ice: stiff enough that a floe meeting the cone at the drift speed sinks into it by
+    /// U sqrt(m / kn) (about 0.13 r for the defaults), well below r, where the cores would meet.
+    double contact_stiffness = 1e5;
+    double ice_friction = 0.1;         ///< ice-ice Coulomb coefficient, - (REFERENCE.md: 0.05-0.3)
+    double ice_restitution = 0.3;      ///< ice-ice and ice-structure, -
+    double structure_friction = 0.12;  ///< ice-steel, - (REFERENCE.md: 0.1-0.15)
+    // cone (LevelIceCone::cone_mesh)
+    double diameter = 0.5;        ///< waterline diameter D, m
+    double cone_angle = 60.0;     ///< from the horizontal, deg
+    double neck_diameter = 0.25;  ///< m
+    int segments = 48;            ///< facets around the cone
+    // run
+    double dt = 0.0;             ///< s; 0 = dt_safety x critical
+    double dt_safety = 0.3;      ///< fraction of the critical step, -
+    double sample_every = 0.01;  ///< load sampling interval, s
+    double t_end = 8.0;          ///< simulated time, s
+    std::string output_dir = "out/broken_ice_cone";
+
+    template <class V>
+    void describe(V& v) {
+      v("thickness", thickness, "m", io::above(0.0).upto(10.0), "floe thickness h");
+      v("floe_size", floe_size, "m", io::above(0.0), "square root of the mean Voronoi cell area");
+      v("concentration", concentration, "-", io::above(0.0).upto(1.0), "ice concentration (dilated floe area / field)");
+      v("dilation_ratio", dilation_ratio, "-", io::above(0.0).below(0.5), "dilation radius r / h");
+      v("lloyd", lloyd, "-", io::range(0, geometry::FloeFieldParams::max_lloyd), "Lloyd iterations of the seeds");
+      v("seed", seed, "-", io::range(0.0, 9007199254740992.0), "random seed of the floe field");
+      v("field_length", field_length, "m", io::above(0.0), "field length along the drift");
+      v("field_width", field_width, "m", io::above(0.0), "field width across the drift");
+      v("ice_density", ice_density, "kg/m^3", io::above(0.0), "ice density");
+      v("water_density", water_density, "kg/m^3", io::above(0.0), "water density");
+      v("drag_coefficient", drag_coefficient, "-", io::at_least(0.0), "pressure drag coefficient of the faces");
+      v("skin_friction", skin_friction, "-", io::at_least(0.0).below(1.0), "skin friction coefficient of the faces");
+      v("drift_speed", drift_speed, "m/s", io::above(0.0).upto(10.0), "current speed U (floes start at U)");
+      v("gap", gap, "m", io::at_least(0.0), "field front to the cone at the floes' bottom");
+      v("contact_stiffness", contact_stiffness, "N/m", io::above(0.0), "normal spring of one contact point");
+      v("ice_friction", ice_friction, "-", io::at_least(0.0), "ice-ice friction coefficient");
+      v("ice_restitution", ice_restitution, "-", io::above(0.0).upto(1.0), "coefficient of restitution");
+      v("structure_friction", structure_friction, "-", io::at_least(0.0), "ice-structure friction coefficient");
+      v("diameter", diameter, "m", io::above(0.0), "cone waterline diameter D");
+      v("cone_angle", cone_angle, "deg", io::above(0.0).below(90.0), "cone angle from the horizontal");
+      v("neck_diameter", neck_diameter, "m", io::above(0.0), "neck diameter above the cone");
+      v("segments", segments, "-", io::range(8, 1024), "facets around the cone");
+      v("dt", dt, "s", io::at_least(0.0), "time step (0 = automatic)");
+      v("dt_safety", dt_safety, "-", io::above(0.0).upto(1.0), "fraction of the critical step");
+      v("sample_every", sample_every, "s", io::above(0.0), "load sampling interval");
+      v("t_end", t_end, "s", io::above(0.0), "simulated time");
+      v("output_dir", output_dir, "", "output folder");
+    }
+  };
+
+  /// Dilation radius r = dilation_ratio h, m.
+  static double dilation(const Params& p) { return p.dilation_ratio * p.thickness; }
+  /// Level draft of a floe, m: rho_i / rho_w h. A prism core dilated by r floats on its buoyant
+  /// hull (the core's faces moved out by r: the prism of the dilated footprint, h thick) with
+  /// buoyancy rho_w g A_hull d V / V_hull (water/water.hpp PanelWater, the shape's
+  /// buoyancy_scale V / V_hull); against m g = rho_i g V that is d = rho_i / rho_w h.
+  static double draft(const Params& p) { return p.ice_density / p.water_density * p.thickness; }
+  /// Cone radius at the floes' bottom, z = -draft: the widest the cone is over their height
+  /// (it narrows upward to the neck), m.
+  static double bottom_radius(const Params& p) {
+    return p.diameter / 2 + draft(p) / std::tan(p.cone_angle * math::pi<double> / 180);
+  }
+  /// The field's front (its largest x), m: gap before the cone at the floes' bottom.
+  static double front(const Params& p) { return -(bottom_radius(p) + p.gap); }
+  /// Earliest time a floe can touch the cone, s: every dilated floe lies inside its Voronoi cell
+  /// (FloeField::min_clearance >= 0, checked), hence behind the front, and drifts at U until it
+  /// touches something; nothing of the cone reaches beyond bottom_radius over the floes' height.
+  static double earliest_contact(const Params& p) { return p.gap / p.drift_speed; }
+
+  /// The floe field's parameters (geometry/floe_field.hpp) in the field's own frame, x in
+  /// [0, field_length].
+  static geometry::FloeFieldParams field_params(const Params& p) {
+    geometry::FloeFieldParams f;
+    f.length = p.field_length;
+    f.width = p.field_width;
+    f.thickness = p.thickness;
+    f.concentration = p.concentration;
+    f.floe_area = p.floe_size * p.floe_size;
+    f.dilation = dilation(p);
+    f.lloyd = p.lloyd;
+    f.seed = p.seed;
+    return f;
+  }
+
+  /// A cone of the LevelIceCone program's shape (its cone_mesh: pile, cone through the
+  /// waterline, neck), for this field's thickness.
+  static LevelIceCone::Params cone_params(const Params& p) {
+    LevelIceCone::Params c;
+    c.thickness = p.thickness;
+    c.diameter = p.diameter;
+    c.cone_angle = p.cone_angle;
+    c.neck_diameter = p.neck_diameter;
+    c.segments = p.segments;
+    return c;
+  }
+
+  /// Checks that no single range can express; refused (io::ParameterError naming the key and its
+  /// allowed range) before any work starts.
+  static void check(const Params& p) {
+    auto fail = [](const std::string& m) { throw io::ParameterError(m); };
+    auto num = [](double x) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.6g", x);
+      return std::string(b);
+    };
+    if (p.neck_diameter >= p.diameter)
+      fail("neck_diameter = " + num(p.neck_diameter) + " m must be below diameter = " + num(p.diameter) +
+           " m (allowed range (0, diameter))");
+    if (p.field_width < p.diameter)
+      fail("field_width = " + num(p.field_width) + " m is narrower than the cone diameter " + num(p.diameter) +
+           " m; allowed range [diameter, inf)");
+    if (!(earliest_contact(p) < p.t_end))
+      fail("the ice does not reach the structure: gap / drift_speed = " + num(earliest_contact(p)) +
+           " s is not below t_end = " + num(p.t_end) + " s; allowed gap range [0, " + num(p.drift_speed * p.t_end) +
+           ") m");
+    if (!(p.sample_every < p.t_end))
+      fail("sample_every = " + num(p.sample_every) + " s gives no record before t_end = " + num(p.t_end) +
+           " s; allowed range (0, " + num(p.t_end) + ") s");
+    if (p.dt > 0 && !(p.t_end / p.dt <= double(max_run_steps)))
+      fail("dt = " + num(p.dt) + " s needs more steps to t_end than a run can count; allowed range [" +
+           num(p.t_end / double(max_run_steps)) + ", critical] s, or 0");
+    // The floe field's own ranges (floe_area, seed count), named by this scenario's keys.
+    const auto f = field_params(p);
+    const double r = dilation(p), disc = math::pi<double> * r * r;
+    if (!(p.concentration * f.floe_area > disc))
+      fail("floe_size = " + num(p.floe_size) + " m is too small for its dilation: concentration x floe_size^2 must " +
+           "exceed pi r^2 = " + num(disc) + " m^2; allowed range (" + num(std::sqrt(disc / p.concentration)) +
+           ", inf) m");
+    const double seeds = p.field_length * p.field_width / f.floe_area;
+    if (!(seeds >= 2.5) || !(seeds < double(geometry::FloeFieldParams::max_seeds) + 0.5))
+      fail("floe_size = " + num(p.floe_size) + " m gives round(field_length x field_width / floe_size^2) = " +
+           num(std::round(seeds)) + " floes; allowed range [" +
+           num(std::sqrt(p.field_length * p.field_width / double(geometry::FloeFieldParams::max_seeds))) + ", " +
+           num(std::sqrt(p.field_length * p.field_width / 2.5)) + "] m (3 to " +
+           std::to_string(geometry::FloeFieldParams::max_seeds) + " floes)");
+    // A floe of the mean size meeting the cone at U sinks into it by U sqrt(m / kn) on one
+    // point (the linear spring's amplitude); beyond r / 2 its core would near the wall.
+    const double mass = p.ice_density * p.concentration * f.floe_area * p.thickness;
+    const double sink = p.drift_speed * std::sqrt(mass / p.contact_stiffness);
+    if (!(sink < 0.5 * r))
+      fail("contact_stiffness = " + num(p.contact_stiffness) + " N/m lets a mean floe (" + num(mass) +
+           " kg) at drift_speed sink " + num(sink) + " m into the cone, not below r / 2 = " + num(0.5 * r) +
+           " m; allowed range (" + num(mass * std::pow(p.drift_speed / (0.5 * r), 2)) + ", inf) N/m");
+    try {
+      geometry::check(f);
+    } catch (const std::invalid_argument& e) {
+      fail(std::string("floe field: ") + e.what());
+    }
+  }
+
+  /// The floe field; refuses a field whose dilated floes would overlap at the start.
+  ///
+  /// How the floes are kept apart: make_floe_field shrinks each Voronoi cell (area A, perimeter
+  /// P) about its centroid by the s in (0, 1] that solves s^2 A + s P r + pi r^2 = C A, so the
+  /// dilated footprints cover the fraction C of the field, and reports each core's clearance,
+  /// the smallest (1 - s) d_e - r over the cell's edges e (d_e: the edge's distance from the
+  /// centroid). A clearance >= 0 puts the dilated floe inside its own convex cell, and cells do
+  /// not overlap: no two floes touch at the start. A concentration near 1 leaves too little room
+  /// for r and is refused here, naming concentration.
+  static geometry::FloeField field(const Params& p) {
+    geometry::FloeField f;
+    try {
+      f = geometry::make_floe_field(field_params(p));
+    } catch (const std::runtime_error& e) {
+      throw io::ParameterError(std::string("floe field: ") + e.what());
+    }
+    if (f.min_clearance < 0) {
+      char b[64];
+      std::snprintf(b, sizeof b, "%.6g", p.concentration);
+      throw io::ParameterError("concentration = " + std::string(b) +
+                               " leaves a dilated floe outside its Voronoi cell (clearance " +
+                               std::to_string(f.min_clearance) +
+                               " m < 0), so floes would overlap at the start; lower the concentration or "
+                               "dilation_ratio (allowed: concentrations whose every floe clears its cell)");
+    }
+    return f;
+  }
+
+  /// One floe as the builder places it: its table row, its dilated centroid (m) and orientation
+  /// (body to world) floating at its draft, and its dilated footprint A + P r + pi r^2 (m^2).
+  template <class Geometry>
+  struct Floe {
+    Geometry row;
+    math::Vec3<double> position;
+    math::Quat<double> orientation;
+    double footprint = 0;
+  };
+  /// The floes' table and their poses.
+  template <class Shape>
+  struct Floes {
+    typename Shape::Table table;
+    std::vector<Floe<typename Shape::Geometry>> floes;
+    double min_clearance = 0;  ///< m, see field()
+  };
+
+  /// Frames every floe of `f` (geometry::frame_core: body frame, exact mass properties, buoyant
+  /// hull) and places it at its level draft: the core, h - 2 r thick and centred on z = 0, is
+  /// lifted by h / 2 - draft, so the hull's bottom lies at -draft. The field's x is shifted by
+  /// x0 (m).
+  template <class Shape>
+  static Floes<Shape> floes(const Params& p, const geometry::FloeField& f, double x0) {
+    Floes<Shape> out;
+    out.min_clearance = f.min_clearance;
+    const double r = dilation(p), lift = p.thickness / 2 - draft(p);
+    for (std::size_t k = 0; k < f.cells.size(); ++k) {
+      const auto prism = geometry::core_prism(f, k);
+      std::vector<math::Vec3<double>> pts = prism.vertices;
+      // convex_hull drops a vertex on a straight line between two others (a Voronoi cell's
+      // vertex within rounding of a side), which make_convex_core would refuse.
+      const auto framed = geometry::frame_core(geometry::convex_hull(pts), r);
+      const auto& cell = f.cells[k];
+      double core_area = 0, core_perimeter = 0;
+      for (std::size_t i = 0; i < cell.core.size(); ++i) {
+        const auto& a = cell.core[i];
+        const auto& b = cell.core[(i + 1) % cell.core.size()];
+        core_area += 0.5 * (a.x * b.y - b.x * a.y);
+        core_perimeter += std::hypot(b.x - a.x, b.y - a.y);
+      }
+      out.floes.push_back({out.table.add(framed), framed.position + math::Vec3<double>{x0, 0, lift}, framed.orientation,
+                           geometry::dilated_footprint(core_area, core_perimeter, r)});
+    }
+    return out;
+  }
+
+  /// Water: still at z = 0 with the current U in +x, panel buoyancy and drag (PanelWater).
+  template <class T>
+  static Settings<T> settings(const Params& p) {
+    Settings<T> s;
+    s.dt = T(p.dt);
+    s.dt_safety = T(p.dt_safety);
+    s.water.enabled = true;
+    s.water.density = T(p.water_density);
+    s.water.drag_coefficient = T(p.drag_coefficient);
+    s.water.skin_friction = T(p.skin_friction);
+    s.water.current = {T(p.drift_speed), 0, 0};
+    return s;
+  }
+
+  /// Ice: its density, friction and restitution, and a linear spring of 2 kn, so that two in
+  /// series (ice on ice, ice on the structure) give contact_stiffness per point.
+  static contact::Material ice_material(const Params& p) {
+    contact::Material m;
+    m.name = "ice";
+    m.density = p.ice_density;
+    m.friction = p.ice_friction;
+    m.restitution = p.ice_restitution;
+    m.linear_stiffness = 2 * p.contact_stiffness;
+    return m;
+  }
+
+  /// Builds the floes (each drifting at U), the cone (wall 0) and the water.
+  template <class Config>
+  static Simulation<Config> build(const Params& p) {
+    using T = typename Config::scalar;
+    using Shape = typename Config::shape;
+    using V3 = math::Vec3<T>;
+    io::validate(p);
+    check(p);
+    auto set = floes<Shape>(p, field(p), front(p) - p.field_length);
+    Simulation<Config> sim(settings<T>(p));
+    const unsigned m_ice = sim.add_material(ice_material(p));
+    contact::Material steel = contact::steel();
+    steel.linear_stiffness = 2 * p.contact_stiffness;
+    const unsigned m_steel = sim.add_material(steel);
+    sim.set_pair(m_ice, m_steel, p.structure_friction, p.ice_restitution);
+    sim.set_shape_table(std::move(set.table));
+    for (const auto& f : set.floes) {
+      const V3 x{T(f.position.x), T(f.position.y), T(f.position.z)};
+      const math::Quat<T> q{T(f.orientation.w), T(f.orientation.x), T(f.orientation.y), T(f.orientation.z)};
+      sim.add_element(x, f.row, m_ice, V3{T(p.drift_speed), 0, 0}, V3{}, q);
+    }
+    sim.add_wall(LevelIceCone::cone_mesh(cone_params(p)), m_steel);
+    sim.initialize();
+    return sim;
+  }
+
+  /// Load statistics of a run: the ice load on the cone after first contact.
+  struct Summary {
+    std::size_t floes = 0;
+    double first_contact = -1;       ///< time of the first sample with a load, s (-1: none)
+    double mean_fx = 0, max_fx = 0;  ///< N, from first contact on
+    double mean_fz = 0, max_fz = 0;  ///< N, from first contact on (upward positive on the cone)
+    std::size_t samples = 0;         ///< samples from first contact on
+    double wall_s = 0;               ///< wall time of the steps, s
+  };
+
+  /// Runs to t_end writing loads.csv (t, Fx, Fy, Fz of the cone, N) and params.cfg into
+  /// output_dir; returns the load statistics.
+  template <class Sim>
+  static Summary run(Sim& sim, const Params& p, std::ostream& log = std::cout) {
+    namespace fs = std::filesystem;
+    const fs::path dir = p.output_dir;
+    probes::write_params(dir, p);
+    log << "broken ice on a cone: " << sim.size() << " floes, h = " << p.thickness << " m, r = " << dilation(p)
+        << " m, C = " << p.concentration << ", U = " << p.drift_speed << " m/s\n  dt = " << sim.dt() << " s (critical "
+        << sim.critical_time_step() << " s, " << sim.time_step_limit() << ")\n";
+    io::CsvWriter loads(dir / "loads.csv", {"t", "Fx", "Fy", "Fz"});
+    Summary out;
+    out.floes = sim.size();
+    double sum_fx = 0, sum_fz = 0;
+    probes::Every load_probe{p.sample_every, [&](Sim& s, const RunClock&) {
+                               const auto load = s.wall_load(0);
+                               const double t = double(s.time()), fx = double(load.force.x), fy = double(load.force.y),
+                                            fz = double(load.force.z);
+                               loads.row({t, fx, fy, fz});
+                               if (out.first_contact < 0 && (fx != 0 || fy != 0 || fz != 0)) out.first_contact = t;
+                               if (out.first_contact < 0) return;
+                               ++out.samples;
+                               sum_fx += fx;
+                               sum_fz += fz;
+                               out.max_fx = std::max(out.max_fx, fx);
+                               out.max_fz = std::max(out.max_fz, fz);
+                             }};
+    probes::Progress progress(log, p.t_end);
+    // First of the probes: a run going wrong stops before that step's records, its kinetic
+    // energy held to 1e3 x that of the field drifting at U.
+    const double ice_mass = p.ice_density * p.thickness * p.concentration * p.field_length * p.field_width;
+    probes::Guard guard(p.sample_every, {.reference_energy = 0.5 * ice_mass * p.drift_speed * p.drift_speed});
+    const RunOutcome r = run_until(sim, p.t_end, guard, load_probe, progress);
+    loads.flush();
+    out.wall_s = r.wall_s;
+    if (out.samples > 0) {
+      out.mean_fx = sum_fx / double(out.samples);
+      out.mean_fz = sum_fz / double(out.samples);
+    }
+    return out;
+  }
+};
+
+}  // namespace icedem::scenarios
