@@ -145,7 +145,7 @@ TEST_CASE("broken ice: bad input is refused with the parameter's name and range 
 }
 
 TEST_CASE("broken ice: the floes tile their field to the concentration, inside it, apart") {
-  // The default field (2 m x 1.2 m, 60 cells of 0.04 m^2, C = 0.6, r = 5 mm). Reference: the
+  // The default field (1.2 m x 1 m, 30 cells of 0.04 m^2, C = 0.6, r = 5 mm). Reference: the
   // construction (scenarios/broken_ice.hpp field(): s^2 A + s P r + pi r^2 = C A per cell), so
   // the dilated footprints A_core + P_core r + pi r^2 (Steiner's formula in the plane), measured
   // here from the placed elements' world vertices, sum to C L W up to round-off (1e-9).
@@ -153,7 +153,7 @@ TEST_CASE("broken ice: the floes tile their field to the concentration, inside i
   const auto set = Scenario::floes<Poly>(p, Scenario::field(p), Scenario::front(p) - p.field_length);
   auto sim = Scenario::build<Config>(p);
   REQUIRE(sim.size() == set.floes.size());
-  CHECK(sim.size() == 60);
+  CHECK(sim.size() == 30);
   const auto view = set.table.view();
   const double r = Scenario::dilation(p), x_lo = Scenario::front(p) - p.field_length, x_hi = Scenario::front(p);
   double sum = 0, lo = 1e9, hi = -1e9, wide = 0;
@@ -171,7 +171,7 @@ TEST_CASE("broken ice: the floes tile their field to the concentration, inside i
     sum += a + per * r + math::pi<double> * r * r;
   }
   const double reference = p.concentration * p.field_length * p.field_width;
-  CAPTURE(sum);
+  CAPTURE(sum / reference - 1);
   CHECK(sum == doctest::Approx(reference).epsilon(1e-9));
   CHECK(lo >= x_lo - 1e-12);  // every dilated floe within the field
   CHECK(hi <= x_hi + 1e-12);

@@ -51,8 +51,8 @@ struct BrokenIceCone {
     double dilation_ratio = 0.1;    ///< dilation radius r over h, -
     int lloyd = 3;                  ///< Lloyd iterations of the Voronoi seeds (0: Poisson-Voronoi cells)
     std::uint64_t seed = 1;         ///< seed of the field's std::mt19937_64
-    double field_length = 2.0;      ///< along the drift, m
-    double field_width = 1.2;       ///< across the drift, m
+    double field_length = 1.2;      ///< along the drift, m
+    double field_width = 1.0;       ///< across the drift, m
     double ice_density = 910.0;     ///< kg/m^3 (REFERENCE.md: first-year ice 900-920)
     double water_density = 1025.0;  ///< kg/m^3
     double drag_coefficient = 0.5;  ///< pressure drag C_d of a face moving into the water, - (Lu et al. 2011: 0.5-1)
@@ -75,7 +75,7 @@ struct BrokenIceCone {
     double dt = 0.0;             ///< s; 0 = dt_safety x critical
     double dt_safety = 0.3;      ///< fraction of the critical step, -
     double sample_every = 0.01;  ///< load sampling interval, s
-    double t_end = 8.0;          ///< simulated time, s
+    double t_end = 5.0;          ///< simulated time, s
     std::string output_dir = "out/broken_ice_cone";
 
     template <class V>
