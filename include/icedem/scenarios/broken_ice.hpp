@@ -42,7 +42,7 @@ namespace icedem::scenarios {
 struct BrokenIceCone {
   /// Every parameter with default, unit and range (io/params.hpp). The defaults are a
   /// model-basin field (5 cm ice, 0.2 m floes) against the model cone of LevelIceCone
-  /// (D = 0.5 m, 60 deg), a couple of minutes on 2 CPU cores.
+  /// (D = 0.5 m, 60 deg): 30 floes, 7 min on the shared 2-core host (90761 steps).
   struct Params {
     // the floes
     double thickness = 0.05;        ///< floe thickness h (the dilated floe's, core h - 2 r), m
@@ -239,13 +239,12 @@ struct BrokenIceCone {
   }
 
   /// One floe as the builder places it: its table row, its dilated centroid (m) and orientation
-  /// (body to world) floating at its draft, and its dilated footprint A + P r + pi r^2 (m^2).
+  /// (body to world) floating at its draft.
   template <class Geometry>
   struct Floe {
     Geometry row;
     math::Vec3<double> position;
     math::Quat<double> orientation;
-    double footprint = 0;
   };
   /// The floes' table and their poses.
   template <class Shape>
@@ -265,21 +264,12 @@ struct BrokenIceCone {
     out.min_clearance = f.min_clearance;
     const double r = dilation(p), lift = p.thickness / 2 - draft(p);
     for (std::size_t k = 0; k < f.cells.size(); ++k) {
-      const auto prism = geometry::core_prism(f, k);
-      std::vector<math::Vec3<double>> pts = prism.vertices;
-      // convex_hull drops a vertex on a straight line between two others (a Voronoi cell's
-      // vertex within rounding of a side), which make_convex_core would refuse.
-      const auto framed = geometry::frame_core(geometry::convex_hull(pts), r);
-      const auto& cell = f.cells[k];
-      double core_area = 0, core_perimeter = 0;
-      for (std::size_t i = 0; i < cell.core.size(); ++i) {
-        const auto& a = cell.core[i];
-        const auto& b = cell.core[(i + 1) % cell.core.size()];
-        core_area += 0.5 * (a.x * b.y - b.x * a.y);
-        core_perimeter += std::hypot(b.x - a.x, b.y - a.y);
-      }
-      out.floes.push_back({out.table.add(framed), framed.position + math::Vec3<double>{x0, 0, lift}, framed.orientation,
-                           geometry::dilated_footprint(core_area, core_perimeter, r)});
+      // The solid core from the prism's points by convex_hull, which drops a corner on a straight
+      // line between two others: make_convex_core would refuse the two coplanar side faces such
+      // a corner of a cut cell gives.
+      const auto framed = geometry::frame_core(geometry::convex_hull(geometry::core_prism(f, k).vertices), r);
+      out.floes.push_back(
+          {out.table.add(framed), framed.position + math::Vec3<double>{x0, 0, lift}, framed.orientation});
     }
     return out;
   }
