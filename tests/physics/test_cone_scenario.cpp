@@ -63,8 +63,8 @@ TEST_CASE("cone scenario: a feed, bands and a sink that cannot work are refused 
   CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("feed_length"), io::ParameterError);
   p = small("icedem_cone_bad_feed");
   p.feed_length = 0.3;
-  p.drive_free_heave = 1;
-  CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("drive_free_heave"), io::ParameterError);
+  p.drive = 2;
+  CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("drive = 2 with feed_length"), io::ParameterError);
   p = small("icedem_cone_bad_sponge");
   p.sponge_width = 0.2;  // both side bands would cover the 0.4 m wide sheet
   CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("sponge_width"), io::ParameterError);

@@ -44,6 +44,7 @@ struct Checkpoint {
     a.value("time", s.time_);
     a.value("t_build", s.t_build_);
     a.value("current", s.settings_.water.current);
+    a.value("boundary_velocity", s.settings_.boundary.velocity);
     a.array("x", to_host(s.elements_.x));
     a.array("v", to_host(s.elements_.v));
     a.array("w", to_host(s.elements_.w));
@@ -121,6 +122,7 @@ struct Checkpoint {
     const auto time = a.value<T>("time");
     const auto t_build = a.value<T>("t_build");
     const auto current = a.value<V3>("current");
+    const auto boundary_velocity = a.value<V3>("boundary_velocity");
     // Read everything before touching the state: a bad file leaves the simulation as it was.
     auto x = a.array<V3>("x", n), v = a.array<V3>("v", n), w = a.array<V3>("w", n);
     std::vector<math::Quat<T>> q;
@@ -171,6 +173,9 @@ struct Checkpoint {
       bad("its last rebuild at t = " + num(t_build) + " s is not a time of the run (0 to " + num(time) + " s)");
     if (!std::isfinite(current.x) || !std::isfinite(current.y) || !std::isfinite(current.z))
       bad("its water current is not finite");
+    if (!std::isfinite(boundary_velocity.x) || !std::isfinite(boundary_velocity.y) ||
+        !std::isfinite(boundary_velocity.z))
+      bad("its viscous boundary's far-field velocity is not finite");
     // Every vector and scalar of the state must be a number: a NaN or inf would spread through
     // the neighbour search and the forces.
     auto finite = [](const auto& q) {
@@ -248,6 +253,7 @@ struct Checkpoint {
     s.time_ = time;
     s.t_build_ = t_build;
     s.settings_.water.current = current;
+    s.settings_.boundary.velocity = boundary_velocity;
     from_host(s.elements_.x, x);
     from_host(s.elements_.v, v);
     from_host(s.elements_.w, w);
@@ -328,6 +334,10 @@ struct Checkpoint {
     mix_value(sp.y_lo);
     mix_value(sp.y_hi);
     mix_value(sp.edges);
+    const auto& vb = s.settings_.boundary;  // its velocity is state, saved as such
+    mix_value(vb.rate_normal);
+    mix_value(vb.rate_shear);
+    mix_v3(vb.normal);
     mix_all(s.elements_.water_cell);
     mix_all(s.pair_table_);  // every material pair's law constants (PairMaterial: scalars only)
     if constexpr (BondLaw::enabled) mix_value(s.bond_params_);  // ParallelBond::Params: scalars only

@@ -8,6 +8,7 @@
 #include "icedem/core/types.hpp"
 #include "icedem/engine/flags.hpp"
 #include "icedem/engine/passes.hpp"
+#include "icedem/engine/settings.hpp"
 #include "icedem/engine/views.hpp"
 #include "icedem/integrators/concepts.hpp"
 #include "icedem/shapes/concepts.hpp"
@@ -16,7 +17,7 @@
 namespace icedem::detail {
 
 /// Gathers every force on an element in a fixed order (external force and gravity, pairs by i,
-/// pairs by j, bonds by i, bonds by j, wall rows, water, absorbing bands), applies local
+/// pairs by j, bonds by i, bonds by j, wall rows, water, absorbing bands, viscous boundary), applies local
 /// damping and finishes the step.
 template <class Shape, class Integrator, class T>
 struct ElementPass {
@@ -29,6 +30,7 @@ struct ElementPass {
   WallGather<T> walls;
   const WaterCell<T>* water_cell;  // per element; null when no element has one
   Water<T> water;
+  ViscousBoundary<T> boundary;
   math::Vec3<T> gravity;
   T local_damping;
   T dt;
@@ -114,6 +116,7 @@ struct ElementPass {
         if (rate > T(0)) f -= (v - water.current) * (m * rate);
       }
     }
+    if (fl & viscous_boundary) f += boundary.force(m, v);
 
     if (local_damping > T(0)) {
       // Cundall's non-viscous local damping: each component reduced by alpha |F| against the

@@ -21,6 +21,9 @@ inline constexpr unsigned char fixed_rotation = 2;
 inline constexpr unsigned char free_heave = 4;
 inline constexpr unsigned char dormant = 8;
 inline constexpr unsigned char retired = 16;
+/// Part of a viscous boundary (Settings::boundary): a free element pulled horizontally toward
+/// the far field's velocity by a dashpot, the face of the ice beyond the domain.
+inline constexpr unsigned char viscous_boundary = 32;
 
 /// The flags of an element retired from the domain.
 inline constexpr unsigned char retired_flags = fixed_translation | fixed_rotation | retired;

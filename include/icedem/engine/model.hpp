@@ -73,6 +73,16 @@ class Model {
     h_flags_.at(i) = detail::fixed_translation | detail::fixed_rotation | detail::dormant;
   }
 
+  /// Makes free element i part of the viscous boundary (Settings::boundary): a dashpot pulls
+  /// it horizontally toward the far field's velocity, standing for the ice beyond the domain.
+  void add_to_viscous_boundary(Index i) {
+    require_building("add_to_viscous_boundary");
+    if (h_flags_.at(i) != 0)
+      throw std::invalid_argument("add_to_viscous_boundary: element " + std::to_string(i) +
+                                  " is prescribed or dormant; only a free element can be part of the boundary");
+    h_flags_[i] = detail::viscous_boundary;
+  }
+
   /// Makes element i a cell of a floating sheet for the water law (water/water.hpp: buoyancy by
   /// plan area over its column, skin friction, form drag where exposed, heave added mass);
   /// without one an element floats as a free sphere.

@@ -129,6 +129,9 @@ class Simulation : public SimulationQueries<P> {
   }
   /// Changes the water current, m/s, from the next step on (a current that builds up).
   void set_water_current(const V3& current) { settings_.water.current = current; }
+  /// Changes the far field's velocity of the viscous boundary (Settings::boundary), m/s, from
+  /// the next step on (a drift that builds up); only its horizontal part acts.
+  void set_boundary_velocity(const V3& velocity) { settings_.boundary.velocity = velocity; }
 
   /// Constant external force on an element, N (tip loads, pressure).
   void set_external_force(Index i, const V3& f) {
@@ -566,6 +569,7 @@ class Simulation : public SimulationQueries<P> {
                                                          .walls = walls_.gather(),
                                                          .water_cell = elements_.cells(),
                                                          .water = settings_.water,
+                                                         .boundary = settings_.boundary,
                                                          .gravity = settings_.gravity,
                                                          .local_damping = settings_.local_damping,
                                                          .dt = dt,

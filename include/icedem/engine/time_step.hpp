@@ -141,6 +141,15 @@ T chosen_step(const Settings<T>& settings, T critical, const std::string& limit)
         << " s: allowed range [0, " << T(0.5) / dt << "] 1/s (rate x dt <= 0.5)";
     throw std::invalid_argument(msg.str());
   }
+  // The viscous boundary's dashpots are explicit in the same way.
+  const auto& vb = settings.boundary;
+  const T vb_rate = vb.rate_normal > vb.rate_shear ? vb.rate_normal : vb.rate_shear;
+  if (vb_rate * dt > T(0.5)) {
+    std::ostringstream msg;
+    msg << "setting boundary.rate_normal / rate_shear = " << vb_rate << " 1/s is too high for the time step " << dt
+        << " s: allowed range [0, " << T(0.5) / dt << "] 1/s (rate x dt <= 0.5)";
+    throw std::invalid_argument(msg.str());
+  }
   return dt;
 }
 

@@ -69,11 +69,17 @@ struct LevelIceCone {
     /// Ice behind the domain fed into it as the front is consumed, m; 0 = none: the sheet's
     /// last two rows (4 radii) are its drive.
     double feed_length = 0.0;
-    /// Without feed: 0 = the driven rows are rigid, 1 = pushed horizontally only, free to heave.
-    /// Every driven sphere keeps its prescribed horizontal velocity, so the band heaves but
-    /// cannot pitch (its top and bottom would have to move apart in x): a guided edge that
-    /// holds the slope, not a free one. Each sphere still spins freely.
-    int drive_free_heave = 0;
+    /// Without feed, how the last two rows (4 radii) drive the sheet:
+    /// 0 = rigid, moved at the drift speed;
+    /// 1 = pushed horizontally, free to heave: every driven sphere keeps its prescribed
+    ///     horizontal velocity, so the band heaves but cannot pitch (its top and bottom would have
+    ///     to move apart in x), a guided edge that holds the slope; each sphere spins freely;
+    /// 2 = viscous: the rows are free ice, pulled toward the drift by the dashpots of a
+    ///     transmitting boundary (engine/settings.hpp ViscousBoundary, Lysmer & Kuhlemeyer 1969)
+    ///     with the sheet's in-plane P- and S-wave impedances: the ice beyond the domain, drifting
+    ///     at the drift speed, pushes through a face that is free to heave and to pitch, and the
+    ///     waves the cone sends back leave through it.
+    int drive = 0;
     /// Ice that has drifted this far past the cone axis leaves the domain, m; 0 = it stays.
     double sink_distance = 0.0;
     /// 1 = frictionless walls along both sides of the sheet (the ice beside it, which a finite
@@ -102,8 +108,9 @@ struct LevelIceCone {
         "drift and current rise from rest over this time (0 = start at speed)");
       v("feed_length", feed_length, "m", io::at_least(0.0),
         "ice behind the domain fed in as the front is consumed (0 = none)");
-      v("drive_free_heave", drive_free_heave, "-", io::at_least(0).upto(1),
-        "without feed: 0 = rigid driven rear rows, 1 = rear rows pushed horizontally, free to heave (not to pitch)");
+      v("drive", drive, "-", io::at_least(0).upto(2),
+        "without feed, the rear rows: 0 = rigid, 1 = pushed horizontally, free to heave (not to pitch), "
+        "2 = viscous boundary (dashpots toward the drift, free to heave and pitch)");
       v("sink_distance", sink_distance, "m", io::at_least(0.0),
         "ice this far past the cone axis leaves the domain (0 = never)");
       v("confined", confined, "-", io::at_least(0).upto(1), "1 = frictionless side walls, 0 = free sides");
@@ -152,19 +159,19 @@ struct LevelIceCone {
            " s: a resumed run does not continue the VTK frame series; allowed: frame_every = 0 when resuming");
     if (p.sheet_length < 8 * p.radius) fail("sheet_length = " + num(p.sheet_length) + " m must be at least 8 radii");
     if (p.feed_length > 0) {
-      if (p.drive_free_heave)
-        fail("drive_free_heave = 1 with feed_length = " + num(p.feed_length) +
-             " m: the fed reservoir is rigid; allowed: drive_free_heave = 0 with feed, or feed_length = 0");
+      if (p.drive != 0)
+        fail("drive = " + std::to_string(p.drive) + " with feed_length = " + num(p.feed_length) +
+             " m: the fed reservoir is rigid; allowed: drive = 0 with feed, or feed_length = 0");
       // The reservoir must outlast the run: it drifts into the domain at the drift speed.
       if (travel >= p.feed_length - 4 * p.radius)
         fail("feed_length = " + num(p.feed_length) + " m cannot keep up with the drift: the ice drifts " + num(travel) +
              " m by t_end; allowed range (" + num(travel + 4 * p.radius) + ", inf) m, or 0 for no feed");
     } else {
-      // The two driven rear rows (4 radii) are rigid: they must not reach the cone face.
+      // The two driven rear rows (4 radii) must not reach the cone face.
       const double reach = p.sheet_length - 4 * p.radius + p.gap;
       if (travel >= reach)
         fail("the drift by t_end, " + num(travel) +
-             " m, would drive the rigid rear rows of the sheet into the cone; "
+             " m, would drive the rear rows of the sheet into the cone; "
              "allowed range (gap, sheet_length - 4 radius + gap) = (" +
              num(p.gap) + ", " + num(reach) + ") m, or a feed_length");
     }
@@ -259,6 +266,12 @@ struct LevelIceCone {
     }
     // The current moves with the sheet, so undisturbed ice feels no drag (drifting sheet).
     s.water.current = {drift_speed_at(p, 0), 0, 0};
+    // The drive: the reservoir behind the feed line, or without feed the last two rows.
+    const double drive_to = p.feed_length > 0 ? l.feed : l.feed + 4 * p.radius;
+    if (p.drive == 2) {
+      s.boundary = level_ice::viscous_rear<T>(p, sheet, drive_to, p.sheet_width);
+      s.boundary.velocity = {T(drift_speed_at(p, 0)), 0, 0};
+    }
     Simulation<Config> sim(s);
     const unsigned m_ice = sim.add_material(level_ice::material(p, sheet));
     const unsigned m_steel = sim.add_material(contact::steel());
@@ -267,12 +280,12 @@ struct LevelIceCone {
     sim.set_pair(m_ice, m_side, 0.0, p.ice_restitution);
 
     const Index first = add_floating_sheet(sim, sheet, m_ice, {drift_speed_at(p, 0), 0, 0});
-    // The drive: the reservoir behind the feed line, or without feed the last two rows.
-    const double drive_to = p.feed_length > 0 ? l.feed : l.feed + 4 * p.radius;
     for (std::size_t k = 0; k < sheet.packing.size(); ++k) {
       if (!(sheet.packing.x[k].x < drive_to)) continue;
       const Index i = first + static_cast<Index>(k);
-      if (p.drive_free_heave)
+      if (p.drive == 2)
+        sim.add_to_viscous_boundary(i);
+      else if (p.drive == 1)
         sim.prescribe(i, true, false, true);
       else
         sim.make_dormant(i);
@@ -588,6 +601,7 @@ struct LevelIceCone {
         const double v = drift_speed_at(p, double(s.time()) + dt);
         s.set_prescribed_velocity({T(v), 0, 0});
         s.set_water_current({T(v), 0, 0});
+        s.set_boundary_velocity({T(v), 0, 0});
       }
     }};
     // The reservoir's ice that has crossed the feed line joins the domain; ice that has drifted
