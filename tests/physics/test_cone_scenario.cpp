@@ -60,10 +60,11 @@ TEST_CASE("cone scenario: bad input is refused with the parameter's name and ran
 TEST_CASE("cone scenario: a feed, bands and a sink that cannot work are refused with the parameter and its range") {
   auto p = small("icedem_cone_bad_feed");
   p.feed_length = 0.05;  // the ice drifts 0.0625 m by t_end = 0.15 s
+  p.drive = 0;
   CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("feed_length"), io::ParameterError);
   p = small("icedem_cone_bad_feed");
   p.feed_length = 0.3;
-  p.drive = 2;
+  p.drive = 2;  // the default
   CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("drive = 2 with feed_length"), io::ParameterError);
   p = small("icedem_cone_bad_sponge");
   p.sponge_width = 0.2;  // both side bands would cover the 0.4 m wide sheet
@@ -109,6 +110,7 @@ TEST_CASE("cone scenario: run times with no record, no frame, too many steps or 
 TEST_CASE("cone scenario: a fed sheet takes its reservoir's ice into the domain as it drifts") {
   auto p = small("icedem_cone_fed");
   p.feed_length = 0.3;
+  p.drive = 0;  // the reservoir drives
   p.sink_distance = 0.2;
   p.sponge_width = 0.05;
   std::filesystem::remove_all(p.output_dir);

@@ -21,6 +21,7 @@ inline scenarios::LevelIceCone::Params small_cone() {
   p.ramp_time = 0.05;
   p.t_end = 0.15;
   p.frame_every = 0;
+  p.drive = 0;  // rigid driven rows (the scenario's default, a viscous rear, is the cone test's)
   return p;
 }
 
@@ -32,6 +33,7 @@ void advance(Sim& sim, const scenarios::LevelIceCone::Params& p, std::uint64_t l
     const double v = scenarios::LevelIceCone::drift_speed_at(p, double(sim.time()) + double(sim.dt()));
     sim.set_prescribed_velocity({v, 0, 0});
     sim.set_water_current({v, 0, 0});
+    sim.set_boundary_velocity({v, 0, 0});
     sim.step();
   }
 }

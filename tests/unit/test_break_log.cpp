@@ -17,13 +17,13 @@ constexpr double pi = 3.14159265358979323846;
 
 /// Ice drifting in +x at 0.5 m/s against a cone of waterline radius 0.25 m in a 1.4 m wide domain
 /// whose rear is 3.2 m behind the cone axis. Three cracks and some noise:
-///  A: radial, along -x from the cone, 20 breaks 0.02 m apart, at t = 1.000-1.019 s;
+///  A: radial, along -x from the cone, 20 breaks 0.02 m apart, at t = 1.0005-1.0195 s;
 ///  B: circumferential, 0.6 m from the cone, 41 breaks from -40 to 40 deg, at t = 2 s;
 ///  C: across the sheet at x = -3 m, from y = 0.2 m to the side wall, at t = 3 s;
 ///  a shear break beside A (not a crack) and a tensile break where A was, but 0.5 s later.
 std::vector<BreakRecord> synthetic_log() {
   std::vector<BreakRecord> log;
-  for (int k = 0; k < 20; ++k) log.push_back({1.0 + 0.001 * k, -(0.25 + 0.02 * k), 0.0, -0.05, 1});
+  for (int k = 0; k < 20; ++k) log.push_back({1.0005 + 0.001 * k, -(0.25 + 0.02 * k), 0.0, -0.05, 1});
   for (int k = 0; k <= 40; ++k) {
     const double a = (-40.0 + 2.0 * k) * pi / 180, rho = 0.25 + 0.6;
     log.push_back({2.0, -rho * std::cos(a), rho * std::sin(a), -0.05, 1});
@@ -75,25 +75,33 @@ TEST_CASE(
   CHECK(c.direction == doctest::Approx(90.0).epsilon(1e-6).scale(0));
 }
 
-TEST_CASE("break log: each load event's breaking length is the distance of the crack that ends it") {
-  const auto cracks = icedem::analysis::crack_clusters(synthetic_log(), frame());
-  // Load: triangles of 100 N at t = 1 s and 150 N at t = 2 s, 20 ms wide, on zero, sampled at 1 ms.
-  // The cracks that end them begin at 1.000 s and 2.000 s.
+TEST_CASE("break log: each load event's breaking length is the far end of its own tensile breaks") {
+  // Load: triangles of 100 N at t = 1 s, 150 N at 2 s and 120 N at 3 s, 20 ms wide, on zero,
+  // sampled at 1 ms: mean 3.7 N s / 3.001 s = 1.23 N, so each excursion ends 10 ms after its peak
+  // (the sample at +10 ms is 0; at +9 ms, 10 N or more).
   std::vector<double> t, f;
-  for (int k = 0; k <= 3000; ++k) {
+  for (int k = 0; k <= 3100; ++k) {
     const double tk = 0.001 * k;
     t.push_back(tk);
-    const double a = std::max(0.0, 1 - std::abs(tk - 1.0) / 0.01), b = std::max(0.0, 1 - std::abs(tk - 2.0) / 0.01);
-    f.push_back(100 * a + 150 * b);
+    auto tri = [&](double at, double h) { return h * std::max(0.0, 1 - std::abs(tk - at) / 0.01); };
+    f.push_back(tri(1.0, 100) + tri(2.0, 150) + tri(3.0, 120));
   }
-  const auto events = icedem::analysis::load_events(t, f, cracks, 1.0, 0.02);
-  REQUIRE(events.size() == 2);
+  const auto events = icedem::analysis::load_events(t, f, synthetic_log(), frame(), 1.0);
+  REQUIRE(events.size() == 3);
   CHECK(events[0].t_peak == doctest::Approx(1.0).scale(0));
-  CHECK(events[0].found);
-  CHECK(events[0].breaking_length == doctest::Approx(0.19).scale(0));
+  CHECK(events[0].t_end == doctest::Approx(1.01).scale(0));
+  // A's breaks up to 1.0095 s (k = 0-9, 0.02 k m from the waterline circle; the shear break
+  // and the tensile break 0.5 s later are not the event's): 0.9 quantile at 8.1 of 9, 0.162 m.
+  CHECK(events[0].breaks == 10);
+  CHECK(events[0].breaking_length == doctest::Approx(0.162).epsilon(1e-9).scale(0));
+  // B: 41 breaks 0.6 m from the waterline circle.
   CHECK(events[1].peak == doctest::Approx(150.0).scale(0));
+  CHECK(events[1].breaks == 41);
   CHECK(events[1].breaking_length == doctest::Approx(0.6).epsilon(1e-9).scale(0));
-  CHECK(events[1].crack == 2);
+  // C: 15 breaks across the sheet, the last at y = 0.69 m within the 0.02 m margin of the side
+  // at 0.7 m: the domain's, left out.
+  CHECK(events[2].breaks == 14);
+  CHECK(events[2].found);
 }
 
 TEST_CASE("break log: link distance and time must be positive") {

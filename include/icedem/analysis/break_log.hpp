@@ -218,20 +218,27 @@ inline std::vector<Crack> crack_clusters(const std::vector<BreakRecord>& log, co
   return out;
 }
 
-/// A load event: a peak of the load record and the crack that ended it.
+/// A load event: a peak of the load record and the tensile breaks that end it.
 struct LoadEvent {
   double t_peak = 0, peak = 0;  ///< s, unit of the load
-  bool found = false;           ///< a crack began within the window of the peak
-  double breaking_length = 0;   ///< median distance of that crack from the structure, m
-  std::size_t crack = 0;        ///< its index in the crack list
+  double t_end = 0;             ///< the load back below its mean (or the record's end), s
+  std::size_t breaks = 0;       ///< tensile breaks of the event, away from the boundaries
+  bool found = false;           ///< breaks > 0
+  /// The 0.9 quantile of those breaks' distances from the structure's waterline circle, m: the
+  /// far end of the cracks that cut the piece off (the circumferential crack, or the radial
+  /// cracks that run out to it), robust to a stray break elsewhere.
+  double breaking_length = 0;
 };
 
 /// The load events of the record (t, load): each peak (peak_indices: above mean + k std_dev,
-/// one per excursion above the mean), and the crack that ends it: of the cracks whose first
-/// break lies within `window` of the peak, the one with the most breaks (the ice fails and
-/// the load drops; a flexural crack forms across the loaded width in one burst).
+/// one per excursion above the mean), and its own breaks: the tensile breaks from one link time
+/// before the peak (the cracks start as the load nears its peak) to the moment the load falls
+/// back below its mean (the piece is off), not within the boundary margin of a side or the rear
+/// (those are the domain's, not the structure's). Each event is measured on its own breaks: a
+/// crack cluster of the whole log merges, in a sheet that breaks up, the rubble of many events
+/// into one, and the first break of the cluster says nothing of the event.
 inline std::vector<LoadEvent> load_events(const std::vector<double>& t, const std::vector<double>& load,
-                                          const std::vector<Crack>& cracks, double k, double window) {
+                                          const std::vector<BreakRecord>& breaks, const BreakLogFrame& f, double k) {
   if (t.size() != load.size()) throw std::invalid_argument("load_events: t and load differ in length");
   std::vector<LoadEvent> out;
   if (load.empty()) return out;
@@ -240,14 +247,20 @@ inline std::vector<LoadEvent> load_events(const std::vector<double>& t, const st
     LoadEvent e;
     e.t_peak = t[p];
     e.peak = load[p];
-    std::size_t most = 0;
-    for (std::size_t c = 0; c < cracks.size(); ++c)
-      if (std::abs(cracks[c].t_first - e.t_peak) <= window && cracks[c].breaks > most) {
-        most = cracks[c].breaks;
-        e.found = true;
-        e.crack = c;
-        e.breaking_length = cracks[c].distance_median;
-      }
+    std::size_t q = p;
+    while (q + 1 < load.size() && !(load[q] < s.mean)) ++q;
+    e.t_end = t[q];
+    std::vector<double> dist;
+    for (const auto& b : breaks) {
+      if (b.mode != 1 || b.t < e.t_peak - f.link_time || b.t > e.t_end) continue;
+      const bool side = std::abs(b.y) >= f.half_width - f.boundary_margin;
+      const bool rear = b.x <= f.rear(b.t) + f.boundary_margin;
+      if (side || rear) continue;
+      dist.push_back(std::hypot(b.x, b.y) - f.structure_radius);
+    }
+    e.breaks = dist.size();
+    e.found = !dist.empty();
+    if (e.found) e.breaking_length = quantile(dist, 0.9);
     out.push_back(e);
   }
   return out;

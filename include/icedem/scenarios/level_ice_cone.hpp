@@ -79,7 +79,7 @@ struct LevelIceCone {
     ///     with the sheet's in-plane P- and S-wave impedances: the ice beyond the domain, drifting
     ///     at the drift speed, pushes through a face that is free to heave and to pitch, and the
     ///     waves the cone sends back leave through it.
-    int drive = 0;
+    int drive = 2;
     /// Ice that has drifted this far past the cone axis leaves the domain, m; 0 = it stays.
     double sink_distance = 0.0;
     /// 1 = frictionless walls along both sides of the sheet (the ice beside it, which a finite
@@ -159,13 +159,13 @@ struct LevelIceCone {
            " s: a resumed run does not continue the VTK frame series; allowed: frame_every = 0 when resuming");
     if (p.sheet_length < 8 * p.radius) fail("sheet_length = " + num(p.sheet_length) + " m must be at least 8 radii");
     if (p.feed_length > 0) {
-      if (p.drive != 0)
-        fail("drive = " + std::to_string(p.drive) + " with feed_length = " + num(p.feed_length) +
-             " m: the fed reservoir is rigid; allowed: drive = 0 with feed, or feed_length = 0");
       // The reservoir must outlast the run: it drifts into the domain at the drift speed.
       if (travel >= p.feed_length - 4 * p.radius)
         fail("feed_length = " + num(p.feed_length) + " m cannot keep up with the drift: the ice drifts " + num(travel) +
              " m by t_end; allowed range (" + num(travel + 4 * p.radius) + ", inf) m, or 0 for no feed");
+      if (p.drive != 0)
+        fail("drive = " + std::to_string(p.drive) + " with feed_length = " + num(p.feed_length) +
+             " m: a fed sheet is driven by its rigid reservoir; allowed: drive = 0 with feed, or feed_length = 0");
     } else {
       // The two driven rear rows (4 radii) must not reach the cone face.
       const double reach = p.sheet_length - 4 * p.radius + p.gap;
@@ -370,9 +370,9 @@ struct LevelIceCone {
     /// Cracks of the whole run (analysis/break_log.hpp), those that reach a side or the rear.
     std::size_t cracks = 0, cracks_to_boundary = 0;
     double longest_crack = 0;  ///< m
-    /// Load events of the window (after steady_from when there is none) whose ending crack was
-    /// found, and the median of their
-    /// breaking lengths (distance of that crack from the cone), m.
+    /// Load events of the window (after steady_from when there is none) with tensile breaks of
+    /// their own, and the median of their breaking lengths (analysis::load_events: the far end
+    /// of the event's breaks from the cone's waterline circle), m.
     std::size_t events = 0;
     double event_breaking_length = std::numeric_limits<double>::quiet_NaN();
     double iso = 0, ralston = 0;  ///< horizontal design loads, N
@@ -510,7 +510,7 @@ struct LevelIceCone {
         ef.assign(r.fx.begin() + start, r.fx.end());
       }
       std::vector<double> lengths;
-      for (const auto& e : analysis::load_events(et, ef, cracks, 1.0, 0.25 * nominal_breaking_period(p)))
+      for (const auto& e : analysis::load_events(et, ef, r.breaks, frame, 1.0))
         if (e.found) lengths.push_back(e.breaking_length);
       out.events = lengths.size();
       if (!lengths.empty()) out.event_breaking_length = analysis::quantile(lengths, 0.5);
@@ -702,7 +702,7 @@ struct LevelIceCone {
     std::snprintf(
         buf, sizeof buf,
         "dominant frequency %.3f Hz (%s); breaking length v/f = %.3f m = %.2f h (design range K = 4-7: %.3f-%.3f Hz)\n"
-        "cracks: %zu, reaching a side or the rear: %zu, longest %.3f m; load events with their crack: %zu, "
+        "cracks: %zu, reaching a side or the rear: %zu, longest %.3f m; load events with breaks of their own: %zu, "
         "breaking length (median) %.3f m = %.2f h\n"
         "tensile bond breaks after t = %.3f s: %zu, distance from the waterline circle: median %.3f m = %.2f h "
         "(quartiles %.3f-%.3f m)\n"
