@@ -503,3 +503,78 @@ TEST_CASE_TEMPLATE_DEFINE("incline: a sphere resting on a shared grid line rests
 TEST_CASE_TEMPLATE_APPLY(
     incline_grid_line_matrix,
     std::tuple<icedem::contact::HertzMindlin<double>, icedem::contact::LinearSpringDashpot<double>>);
+
+// The damping ratio each law reports for the step loop, against its own force: linearised
+// about an overlap d, zeta = C / (2 sqrt(m* k)) with k = dFn/dd and C = dFn/d(approach speed),
+// both by central differences of the law's normal force. Hertz: zeta is the same at every
+// overlap (k = 1.5 K d^(1/2), C = c sqrt(m* K) d^(1/4)); linear: c / 2. (Not -ln e / sqrt(pi^2
+// + ln^2 e) of the damped linear oscillator: the laws forbid attraction, so a contact ends when
+// its force does, before the overlap closes, and a given e needs more c: zeta = 50 at e = 1e-4.)
+TEST_CASE_TEMPLATE_DEFINE("contact law: the damping ratio it reports is its force's, at every overlap", Law,
+                          damping_ratio_matrix) {
+  Material ice = icedem::contact::sea_ice();
+  for (const double e : {0.9, 0.3, 1e-4}) {
+    ice.restitution = e;
+    icedem::contact::PairMaterial<double> pm{};
+    pm.e_star = e_star_of(ice, ice);
+    pm.g_star = g_star_of(ice, ice);
+    pm.friction = 0.3;
+    pm.restitution = e;
+    pm.damping = Law::damping_for_restitution(e);
+    pm.kt_ratio = 0.8;
+    const double r_star = 0.01, m_star = 2e-3;  // m, kg
+    auto fn = [&](double d, double approach) {
+      typename Law::History h{};
+      const icedem::contact::ContactGeometry<double> g{{1, 0, 0}, d, r_star, m_star};
+      // The normal force pushes i away from j: -x on i (ContactForce acts on i).
+      return icedem::contact::ContactForce<double>(Law{}(pm, g, {{-approach, 0, 0}, {}}, h, 1e-7)).normal_force;
+    };
+    for (const double d : {1e-6, 1e-5, 1e-4}) {
+      const double v = 1e-3;  // m/s: the dashpot keeps fn > 0 (no clamp) at these overlaps
+      const double k = (fn(d * (1 + 1e-4), 0) - fn(d * (1 - 1e-4), 0)) / (2e-4 * d);
+      const double c = (fn(d, 2 * v) - fn(d, 0)) / (2 * v);
+      const double zeta = c / (2 * std::sqrt(m_star * k));
+      CHECK(Law::damping_ratio(pm) == doctest::Approx(zeta).epsilon(1e-3));
+    }
+  }
+}
+TEST_CASE_TEMPLATE_APPLY(
+    damping_ratio_matrix, std::tuple<icedem::contact::HertzMindlin<double>, icedem::contact::LinearSpringDashpot<double>>);
+
+// A heavily damped contact needs a shorter step (issue 15: ice_restitution = 1e-4 blew up a
+// sheet at the undamped step): the linear law's critical step is 2 sqrt(m* / kn) (sqrt(1 +
+// zeta^2) - zeta) (Hughes 1987, sec. 9.1), about 1 / (2 zeta) = 0.01 of the undamped one at
+// e = 1e-4 (zeta = 50: the dashpot alone, m* v' = -C v, is stable for dt < 2 m* / C); two
+// spheres pressed together by constant forces creep to their static overlap at 0.95 of it.
+TEST_CASE("contact law: a damped contact shortens the critical step, and the pair is stable below it") {
+  Material ice = icedem::contact::sea_ice();
+  ice.restitution = 1e-4;
+  icedem::Settings<double> s;
+  s.gravity = {0, 0, 0};
+  s.dt_safety = 0.95;
+  LawSim<Linear> sim(s);
+  const unsigned m = sim.add_material(ice);
+  const double r = 0.01, f = 1.0;  // m, N
+  const auto a = sim.add_element({0, 0, 0}, r, m, {0.01, 0, 0});
+  const auto b = sim.add_element({2 * r, 0, 0}, r, m, {-0.01, 0, 0});
+  sim.set_external_force(a, {f, 0, 0});
+  sim.set_external_force(b, {-f, 0, 0});
+  sim.initialize();
+  const double mass = sim.mass(a), m_star = mass / 2;
+  const double kn = 4 * e_star_of(ice, ice) * r / 2;  // 4 E* R*, R* = r / 2
+  const double zeta = Linear::damping_for_restitution(1e-4) / 2;
+  const double undamped = 2 * std::sqrt(m_star / kn);
+  CHECK(sim.critical_time_step() == doctest::Approx(undamped * (std::sqrt(1 + zeta * zeta) - zeta)).epsilon(1e-6));
+  CHECK(sim.critical_time_step() < 0.011 * undamped);
+  // Overdamped, the pair creeps to the overlap f / kn at the slow rate omega / (2 zeta): 20000
+  // steps of 0.019 / omega are 380 / omega, e^-3.8 = 2 % of the way left. Unstable, the fast
+  // mode (rate 2 zeta omega) would grow by orders of magnitude within a few hundred steps.
+  double fastest = 0;
+  for (int k = 0; k < 20000; ++k) {
+    sim.step();
+    fastest = std::max(fastest, std::abs(sim.velocity(b).x - sim.velocity(a).x));
+  }
+  const double overlap = 2 * r - (sim.position(b).x - sim.position(a).x);
+  CHECK(overlap == doctest::Approx(f / kn).epsilon(0.05));
+  CHECK(fastest <= 0.02 * (1 + 1e-9));  // never faster than the starting approach
+}

@@ -57,6 +57,9 @@ concept ContactModel = requires(const L law, const PairMaterial<typename L::scal
     } -> std::convertible_to<double>;
   /// Dimensionless damping constant that reproduces restitution e (solved on the host).
   { L::damping_for_restitution(double{}) } -> std::convertible_to<double>;
+  /// Critical damping ratio zeta of the contact linearised about any overlap (its dashpot over
+  /// 2 sqrt(m* k_tangent)): the step loop shortens the critical step by sqrt(1 + zeta^2) - zeta.
+  { L::damping_ratio(PairMaterial<double>{}) } -> std::convertible_to<double>;
 };
 
 }  // namespace icedem::contact

@@ -89,6 +89,10 @@ struct HertzMindlin {
     return math::pi<double> * radius * std::sqrt(mat.density / g) / (0.1631 * mat.poisson_ratio + 0.8766);
   }
   static double damping_for_restitution(double e) { return detail::solve_damping(e, 1.5, 0.25); }
+  /// Linearised about overlap d, the normal law has the tangent stiffness k = 1.5 K d^(1/2) and
+  /// the dashpot c sqrt(m* K) d^(1/4): zeta = c / (2 sqrt(1.5)) at every overlap, and the same
+  /// for the tangential spring (its dashpot c sqrt(m* kt / 1.5)).
+  static double damping_ratio(const PairMaterial<double>& pm) { return pm.damping / (2 * std::sqrt(1.5)); }
 };
 static_assert(ContactModel<HertzMindlin<double>>);
 static_assert(ContactModel<HertzMindlin<float>>);

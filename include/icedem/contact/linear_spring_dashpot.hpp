@@ -51,6 +51,9 @@ struct LinearSpringDashpot {
     return 2 * std::sqrt(m_eff / LinearSpringDashpot<double>::normal_stiffness(pm, r_eff));
   }
   static double damping_for_restitution(double e) { return detail::solve_damping(e, 1.0, 0.0); }
+  /// The dashpot c sqrt(m* k) of the spring k: zeta = c / 2, normal and tangential; it equals
+  /// -ln e / sqrt(pi^2 + ln^2 e) for the restitution e that c reproduces.
+  static double damping_ratio(const PairMaterial<double>& pm) { return pm.damping / 2; }
 };
 static_assert(ContactModel<LinearSpringDashpot<double>>);
 

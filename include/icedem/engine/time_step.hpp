@@ -66,13 +66,18 @@ CriticalStep critical_step(const TimeStepInputs<BondParams, T>& in) {
         const auto& pt = table[in.element_material[k] * n_materials + m];
         const contact::PairMaterial<double> pm{pt.e_star,  pt.g_star,      pt.friction,  pt.rolling,
                                                pt.damping, pt.restitution, pt.kn_linear, pt.kt_ratio};
+        // The contact's dashpot shortens its step as any damped oscillator's (Hughes 1987,
+        // sec. 9.1): by sqrt(1 + zeta^2) - zeta, 0.43 at e = 1e-4 for the linear law.
+        const double zeta = Law::damping_ratio(pm);
         const double c =
-            Law::critical_time_step(in.materials[in.element_material[k]], pm, in.radius[k], in.mass[k], wall);
+            Law::critical_time_step(in.materials[in.element_material[k]], pm, in.radius[k], in.mass[k], wall) *
+            (std::sqrt(1 + zeta * zeta) - zeta);
         if (c < crit) {
           crit = c;
           limit = "contact law of element " + std::to_string(k) + " (material '" +
                   in.materials[in.element_material[k]].name + "') against " +
                   (wall ? "a wall of '" : "an element of '") + in.materials[m].name + "'";
+          if (zeta > 0) limit += ", damping ratio " + std::to_string(zeta) + " from its restitution";
         }
       }
   if constexpr (BondLaw::enabled) {
