@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <omp.h>
+
 #include <thrust/for_each.h>
 #include <thrust/iterator/counting_iterator.h>
 #include <thrust/system/omp/execution_policy.h>
@@ -15,9 +17,10 @@
 namespace icedem::backends {
 
 /// All host cores through OpenMP. Every pass writes each output once from one thread, and
-/// reductions use fixed-size chunks (engine/reduce.hpp), so results equal Serial bit for bit.
-/// A step has several short parallel regions: on a shared host set OMP_WAIT_POLICY=passive,
-/// since a spinning thread that loses its core stalls every barrier (measured 4-40x slower).
+/// reductions use fixed-size chunks (engine/reduce.hpp), so results equal Serial bit for bit,
+/// whatever the thread count. A step has several short parallel regions, and on a shared host
+/// a thread that loses its core stalls every barrier: the run loop (engine/threads.hpp) times
+/// the step at several thread counts and uses the fastest.
 struct Omp {
   template <class T>
   using vector = thrust::omp::vector<T>;
@@ -29,6 +32,9 @@ struct Omp {
     thrust::for_each_n(policy(), thrust::counting_iterator<std::uint32_t>(0), n, f);
   }
   static void synchronize() {}
+  /// Threads of the next parallel regions (OpenMP's nthreads-var; OMP_NUM_THREADS sets the first).
+  static int max_threads() { return omp_get_max_threads(); }
+  static void set_threads(int k) { omp_set_num_threads(k); }
 };
 static_assert(Backend<Omp>);
 

@@ -12,6 +12,8 @@
 #include <string>
 #include <type_traits>
 
+#include "icedem/engine/threads.hpp"
+
 namespace icedem {
 
 /// The most steps a run may count: bonds record the step of their break in 32 bits
@@ -59,6 +61,16 @@ Verdict call_sample(P& probe, Sim& sim, const RunClock& clock) {
     return Verdict::go_on;
   }
 }
+/// The backend of a simulation (void for a stand-in without one: no threads to choose).
+template <class Sim>
+struct BackendOf {
+  using type = void;
+};
+template <class Sim>
+  requires requires { typename Sim::Backend; }
+struct BackendOf<Sim> {
+  using type = typename Sim::Backend;
+};
 }  // namespace detail
 
 /// A probe's interval in steps: every_steps() where it counts in steps (a test paced in strain
@@ -76,6 +88,8 @@ std::uint64_t probe_steps(const P& probe, double dt) {
 /// the first step, before_step(sim) before every step, sample(sim, clock) after each step that
 /// is a multiple of its interval (returning void or a Verdict), finish(sim, clock) at the end.
 /// Probes are called in the order given, so one that reads what an earlier one changed sees it.
+/// On a threaded host backend the loop picks the fastest thread count as it goes
+/// (detail::ThreadGovernor); the results do not depend on it.
 template <class Sim, class... Probes>
 RunOutcome run_to_step(Sim& sim, std::uint64_t last, Probes&... probes) {
   if (last > max_run_steps)
@@ -97,7 +111,9 @@ RunOutcome run_to_step(Sim& sim, std::uint64_t last, Probes&... probes) {
         }(probes),
         ...);
   }
+  detail::ThreadGovernor<typename detail::BackendOf<Sim>::type> threads;
   for (std::uint64_t s = out.first_step + 1; s <= last && !out.stopped; ++s) {
+    threads.tick();
     (
         [&](auto& p) {
           if constexpr (requires { p.before_step(sim); }) p.before_step(sim);
