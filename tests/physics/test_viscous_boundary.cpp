@@ -2,6 +2,7 @@
 // The viscous (transmitting) boundary of engine/settings.hpp against the impact of a
 // semi-infinite elastic bar.
 #include "icedem/icedem.hpp"
+#include "icedem/scenarios/level_ice.hpp"
 #include "support/doctest_config.hpp"
 
 #include <algorithm>
@@ -139,4 +140,29 @@ TEST_CASE("viscous boundary: bad settings are refused with the setting and its r
   s.boundary.normal = {1, 0, 0};
   s.boundary.rate_shear = -1;
   CHECK_THROWS_WITH_AS(icedem::validate_settings(s), doctest::Contains("boundary.rate_shear"), std::invalid_argument);
+}
+
+TEST_CASE("viscous boundary: a sheet's band carries the face's impedance rho c h L, whatever its packing") {
+  // level_ice::viscous_band lumps the face's dashpot rho_i c h L (N s/m) onto the band by mass:
+  // rate x M_band must give it back exactly, with c_p = sqrt(E / (rho_i (1 - nu^2))) along the
+  // normal and c_s = sqrt(E / (2 rho_i (1 + nu))) across it, nu = 0.3.
+  icedem::scenarios::LevelIceParams ice;
+  ice.thickness = 0.15;
+  ice.radius = 0.02;
+  ice.youngs_modulus = 8.33e7;
+  for (const char* packing : {"hcp", "random"}) {
+    ice.packing.packing = packing;
+    const auto sheet = icedem::scenarios::floating_sheet(0, -0.2, 0.6, 0.4, ice.thickness, ice.radius, ice.packing,
+                                                        ice.ice_density, 1025.0);
+    const double x_face = 0.08;  // the rear band: 4 radii
+    const auto b = icedem::scenarios::level_ice::viscous_rear<double>(ice, sheet, x_face, 0.4);
+    double m_band = 0;
+    for (std::size_t k = 0; k < sheet.packing.size(); ++k)
+      if (sheet.packing.x[k].x < x_face)
+        m_band += sheet.element_density * 4.0 / 3.0 * pi * std::pow(sheet.packing.radius[k], 3);
+    const double rho = ice.ice_density, e = ice.youngs_modulus, a = ice.thickness * 0.4;
+    CHECK(b.rate_normal * m_band == doctest::Approx(rho * std::sqrt(e / (rho * 0.91)) * a).epsilon(1e-12));
+    CHECK(b.rate_shear * m_band == doctest::Approx(rho * std::sqrt(e / (2 * rho * 1.3)) * a).epsilon(1e-12));
+    CHECK(b.normal.x == 1);
+  }
 }

@@ -215,30 +215,38 @@ void set_water(Settings<T>& s, const LevelIceParams& ice, const WaterParams& wat
   s.water.added_mass_length = added_mass_length(ice, water);
 }
 
-/// The viscous boundary (engine/settings.hpp ViscousBoundary) of the face x = x_face of the
-/// sheet, its band the elements behind it (x < x_face), the ice beyond it drifting in +x: the
-/// dashpots of Lysmer & Kuhlemeyer (1969) for the in-plane waves of a plate in plane stress,
-/// c_p = sqrt(E / (rho_i (1 - nu^2))) along the drift and c_s = sqrt(E / (2 rho_i (1 + nu)))
-/// across it (nu = 0.3, as Lc; E the laboratory's macro modulus, youngs_modulus), over the face
-/// h x width, lumped onto the band by mass: rate = rho_i c h width / M_band. Throws
-/// std::invalid_argument when no element lies behind the face.
-template <class T>
-ViscousBoundary<T> viscous_rear(const LevelIceParams& ice, const FloatingSheet& sheet, double x_face, double width) {
+/// The viscous boundary (engine/settings.hpp ViscousBoundary) of a face of the sheet with
+/// horizontal unit normal `normal`, `face_length` long (m; the face is h high), its band the
+/// elements k with in_band(k): the dashpots of Lysmer & Kuhlemeyer (1969) for the in-plane waves
+/// of a plate in plane stress, c_p = sqrt(E / (rho_i (1 - nu^2))) along the normal and
+/// c_s = sqrt(E / (2 rho_i (1 + nu))) across it (nu = 0.3, as Lc; E the laboratory's macro
+/// modulus, youngs_modulus), lumped onto the band by mass: rate = rho_i c h face_length / M_band.
+/// Two opposite faces of one band (both sides of a channel) share one normal: the dashpot sees
+/// the normal only through its projection. Throws std::invalid_argument for an empty band.
+template <class T, class InBand>
+ViscousBoundary<T> viscous_band(const LevelIceParams& ice, const FloatingSheet& sheet, InBand in_band,
+                                double face_length, math::Vec3<double> normal) {
   double band_volume = 0;
   for (std::size_t k = 0; k < sheet.packing.size(); ++k)
-    if (sheet.packing.x[k].x < x_face) band_volume += detail::sphere_volume(sheet.packing.radius[k]);
-  if (!(band_volume > 0))
-    throw std::invalid_argument("viscous_rear: no element of the sheet lies behind the face x = " +
-                                std::to_string(x_face) + " m");
+    if (in_band(k)) band_volume += detail::sphere_volume(sheet.packing.radius[k]);
+  if (!(band_volume > 0)) throw std::invalid_argument("viscous_band: no element of the sheet lies in the band");
   constexpr double nu = 0.3;
   const double rho = ice.ice_density, e = ice.youngs_modulus;
   const double c_p = std::sqrt(e / (rho * (1 - nu * nu))), c_s = std::sqrt(e / (2 * rho * (1 + nu)));
-  const double per_speed = rho * ice.thickness * width / (sheet.element_density * band_volume);  // 1/m
+  const double per_speed = rho * ice.thickness * face_length / (sheet.element_density * band_volume);  // 1/m
   ViscousBoundary<T> b;
   b.rate_normal = T(c_p * per_speed);
   b.rate_shear = T(c_s * per_speed);
-  b.normal = {T(1), T(0), T(0)};
+  b.normal = {T(normal.x), T(normal.y), T(0)};
   return b;
+}
+
+/// The viscous boundary of the sheet's rear face x = x_face (width m across), the ice beyond it
+/// drifting in +x: viscous_band over the elements behind the face, normal +x.
+template <class T>
+ViscousBoundary<T> viscous_rear(const LevelIceParams& ice, const FloatingSheet& sheet, double x_face, double width) {
+  return viscous_band<T>(
+      ice, sheet, [&](std::size_t k) { return sheet.packing.x[k].x < x_face; }, width, {1, 0, 0});
 }
 
 /// The ice material of the sheet: sea ice with the sheet's element density (its mass per area

@@ -96,7 +96,10 @@ struct ShipLevelIce {
     double field_width = 1.0;   ///< ice field across the course, m
     /// The bands along both sides: 0 free, 1 rigid (held in place), 2 horizontal only (free
     /// to heave, as the ice beside a channel that bends with it; every sphere of the band keeps
-    /// its horizontal place, so the band cannot roll: the edge's slope is held).
+    /// its horizontal place, so the band cannot roll: the edge's slope is held), 3 viscous (the
+    /// band is free ice, and the level ice beyond it, at rest, holds it through the dashpots of
+    /// a transmitting boundary: engine/settings.hpp ViscousBoundary, Lysmer & Kuhlemeyer 1969;
+    /// free to heave and roll, and the waves the hull sends out leave through it).
     int edge_hold = 1;
     double hold_width = 0.0;           ///< width of each side band, m; 0 = two rows (4 radii)
     double speed = 0.5;                ///< ship speed, m/s
@@ -114,8 +117,8 @@ struct ShipLevelIce {
       v.group("hull", hull);
       v("field_length", field_length, "m", io::above(0.0), "ice field length along the course");
       v("field_width", field_width, "m", io::above(0.0), "ice field width across the course");
-      v("edge_hold", edge_hold, "-", io::at_least(0).upto(2),
-        "side bands of the field: 0 free, 1 rigid, 2 held horizontally only");
+      v("edge_hold", edge_hold, "-", io::at_least(0).upto(3),
+        "side bands of the field: 0 free, 1 rigid, 2 held horizontally only, 3 viscous boundary");
       v("hold_width", hold_width, "m", io::at_least(0.0), "width of each held side band (0 = 4 radii)");
       v("speed", speed, "m/s", io::above(0.0).upto(20.0), "ship speed");
       v("ramp_time", ramp_time, "s", io::at_least(0.0), "the hull reaches its speed from rest over this time");
@@ -292,20 +295,26 @@ struct ShipLevelIce {
                         .y_lo = T(-p.field_width / 2),
                         .y_hi = T(p.field_width / 2),
                         .edges = 4u | 8u};
+    const double inner = p.field_width / 2 - hold_band(p);
+    if (p.edge_hold == 3)
+      s.boundary = level_ice::viscous_band<T>(
+          p, sheet, [&](std::size_t k) { return std::abs(sheet.packing.x[k].y) > inner; }, 2 * p.field_length,
+          {0, 1, 0});
     Simulation<Config> sim(s);
     const unsigned m_ice = sim.add_material(level_ice::material(p, sheet));
     const unsigned m_steel = sim.add_material(contact::steel());
     sim.set_pair(m_ice, m_steel, p.structure_friction, p.ice_restitution);
     const Index first = add_floating_sheet(sim, sheet, m_ice);
     if (p.edge_hold) {
-      const double inner = p.field_width / 2 - hold_band(p);
       for (std::size_t k = 0; k < sheet.packing.size(); ++k) {
         if (!(std::abs(sheet.packing.x[k].y) > inner)) continue;
         const Index i = first + static_cast<Index>(k);
         if (p.edge_hold == 1)
           sim.make_dormant(i);
-        else
+        else if (p.edge_hold == 2)
           sim.prescribe(i, true, false, true);
+        else
+          sim.add_to_viscous_boundary(i);
       }
     }
     level_ice::bond(sim, p, sheet);
