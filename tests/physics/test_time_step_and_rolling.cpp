@@ -115,6 +115,57 @@ TEST_CASE("time step: a bonded HCP sheet is stable just below the critical step 
   CHECK(at > 1e3);
 }
 
+TEST_CASE("time step: local damping alpha shortens the critical step by 1 / sqrt(1 + alpha)") {
+  // Cundall's local damping (Potyondy & Cundall 2004, eq. 8) takes alpha |F| against the
+  // velocity: a force that opposes the motion grows to (1 + alpha) F, so in those phases each
+  // oscillator is (1 + alpha) times stiffer and velocity Verlet needs dt < 2 / (omega
+  // sqrt(1 + alpha)). The HCP sheet of the test above with alpha = 0.7 (issue 15: a dry bonded
+  // beam broke 415 bonds at 0.8 of the undamped step and none at 0.7) stays bounded at 0.95 of
+  // the shortened step, which is 1.24 times too long without the factor.
+  auto sheet = [](double alpha, double safety) {
+    Settings<T> s;
+    s.gravity = {0, 0, 0};
+    s.dt_safety = safety;
+    s.local_damping = alpha;
+    Simulation<Bonded> sim(s);
+    contact::Material ice = contact::sea_ice();
+    ice.restitution = 1.0;
+    const unsigned m = sim.add_material(ice);
+    std::uint32_t state = 12345u;
+    auto u = [&state] {
+      state = state * 1664525u + 1013904223u;
+      return double(state) / 4294967296.0 - 0.5;
+    };
+    for (const auto& q : scenarios::hcp_packing({0.3, 0.3, 0.15, 0.02}))
+      sim.add_element({q.x, q.y, q.z}, 0.02, m, {1e-4 * u(), 1e-4 * u(), 1e-4 * u()},
+                      {0.01 * u(), 0.01 * u(), 0.01 * u()});
+    sim.set_bond_params({.modulus = 1.44e8,
+                         .stiffness_ratio = 2.5,
+                         .radius_multiplier = 1.0,
+                         .tensile_strength = 1e15,
+                         .shear_strength = 1e15});
+    sim.bond_neighbours(1e-6);
+    sim.initialize();
+    return sim;
+  };
+  const double undamped = sheet(0.0, 1.0).critical_time_step();
+  auto damped = sheet(0.7, 0.95);
+  CHECK(damped.critical_time_step() == doctest::Approx(undamped / std::sqrt(1.7)).epsilon(1e-12));
+  CHECK(damped.time_step_limit().find("local damping") != std::string::npos);
+  auto energy = [](const Simulation<Bonded>& sim) {
+    const auto e = sim.energies();
+    return e.kinetic_translation + e.kinetic_rotation + e.bond + e.contact;
+  };
+  const double e0 = energy(damped);
+  double e_max = e0;
+  for (int k = 0; k < 3000; ++k) {
+    damped.step();
+    if (k % 50 == 49) e_max = std::max(e_max, energy(damped));
+  }
+  MESSAGE("local damping 0.7: max E / E0 = " << e_max / e0 << " at 0.95 of the shortened step");
+  CHECK(e_max / e0 < 2.5);  // the bound of the undamped sheet at 0.95 (test above)
+}
+
 TEST_CASE("time step: bond dashpots shorten the critical step to 2 (sqrt(1 + zeta^2) - zeta) / omega_max") {
   // Explicit central differences (and velocity Verlet with half-step velocities in the
   // dashpots) are stable for omega dt <= 2 (sqrt(1 + zeta^2) - zeta) (Hughes 1987, sec. 9.1).
