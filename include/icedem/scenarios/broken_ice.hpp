@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -20,6 +19,7 @@
 #include "icedem/geometry/convex_core.hpp"
 #include "icedem/geometry/core_table.hpp"
 #include "icedem/geometry/floe_field.hpp"
+#include "icedem/io/check.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/math/constants.hpp"
@@ -159,54 +159,48 @@ struct BrokenIceCone {
   /// Checks that no single range can express; refused (io::ParameterError naming the key and its
   /// allowed range) before any work starts.
   static void check(const Params& p) {
-    auto fail = [](const std::string& m) { throw io::ParameterError(m); };
-    auto num = [](double x) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.6g", x);
-      return std::string(b);
-    };
     if (p.neck_diameter >= p.diameter)
-      fail("neck_diameter = " + num(p.neck_diameter) + " m must be below diameter = " + num(p.diameter) +
-           " m (allowed range (0, diameter))");
+      io::refuse("neck_diameter = ", p.neck_diameter, " m must be below diameter = ", p.diameter,
+                 " m (allowed range (0, diameter))");
     if (p.field_width < p.diameter)
-      fail("field_width = " + num(p.field_width) + " m is narrower than the cone diameter " + num(p.diameter) +
-           " m; allowed range [diameter, inf)");
+      io::refuse("field_width = ", p.field_width, " m is narrower than the cone diameter ", p.diameter,
+                 " m; allowed range [diameter, inf)");
     if (!(earliest_contact(p) < p.t_end))
-      fail("the ice does not reach the structure: gap / drift_speed = " + num(earliest_contact(p)) +
-           " s is not below t_end = " + num(p.t_end) + " s; allowed gap range [0, " + num(p.drift_speed * p.t_end) +
-           ") m");
+      io::refuse("the ice does not reach the structure: gap / drift_speed = ", earliest_contact(p),
+                 " s is not below t_end = ", p.t_end, " s; allowed gap range [0, ", p.drift_speed * p.t_end, ") m");
     if (!(p.sample_every < p.t_end))
-      fail("sample_every = " + num(p.sample_every) + " s gives no record before t_end = " + num(p.t_end) +
-           " s; allowed range (0, " + num(p.t_end) + ") s");
+      io::refuse("sample_every = ", p.sample_every, " s gives no record before t_end = ", p.t_end,
+                 " s; allowed range (0, ", p.t_end, ") s");
     if (p.dt > 0 && !(p.t_end / p.dt <= double(max_run_steps)))
-      fail("dt = " + num(p.dt) + " s needs more steps to t_end than a run can count; allowed range [" +
-           num(p.t_end / double(max_run_steps)) + ", critical] s, or 0");
+      io::refuse("dt = ", p.dt, " s needs more steps to t_end than a run can count; allowed range [",
+                 p.t_end / double(max_run_steps), ", critical] s, or 0");
     // The floe field's own ranges (floe_area, seed count), named by this scenario's keys.
     const auto f = field_params(p);
     const double r = dilation(p), disc = math::pi<double> * r * r;
     if (!(p.concentration * f.floe_area > disc))
-      fail("floe_size = " + num(p.floe_size) + " m is too small for its dilation: concentration x floe_size^2 must " +
-           "exceed pi r^2 = " + num(disc) + " m^2; allowed range (" + num(std::sqrt(disc / p.concentration)) +
-           ", inf) m");
+      io::refuse("floe_size = ", p.floe_size,
+                 " m is too small for its dilation: concentration x floe_size^2 must exceed pi r^2 = ", disc,
+                 " m^2; allowed range (", std::sqrt(disc / p.concentration), ", inf) m");
     const double seeds = p.field_length * p.field_width / f.floe_area;
     if (!(seeds >= 2.5) || !(seeds < double(geometry::FloeFieldParams::max_seeds) + 0.5))
-      fail("floe_size = " + num(p.floe_size) + " m gives round(field_length x field_width / floe_size^2) = " +
-           num(std::round(seeds)) + " floes; allowed range [" +
-           num(std::sqrt(p.field_length * p.field_width / double(geometry::FloeFieldParams::max_seeds))) + ", " +
-           num(std::sqrt(p.field_length * p.field_width / 2.5)) + "] m (3 to " +
-           std::to_string(geometry::FloeFieldParams::max_seeds) + " floes)");
+      io::refuse("floe_size = ", p.floe_size,
+                 " m gives round(field_length x field_width / floe_size^2) = ", std::round(seeds),
+                 " floes; allowed range [",
+                 std::sqrt(p.field_length * p.field_width / double(geometry::FloeFieldParams::max_seeds)), ", ",
+                 std::sqrt(p.field_length * p.field_width / 2.5), "] m (3 to ",
+                 std::to_string(geometry::FloeFieldParams::max_seeds), " floes)");
     // A floe of the mean size meeting the cone at U sinks into it by U sqrt(m / kn) on one
     // point (the linear spring's amplitude); beyond r / 2 its core would near the wall.
     const double mass = p.ice_density * p.concentration * f.floe_area * p.thickness;
     const double sink = p.drift_speed * std::sqrt(mass / p.contact_stiffness);
     if (!(sink < 0.5 * r))
-      fail("contact_stiffness = " + num(p.contact_stiffness) + " N/m lets a mean floe (" + num(mass) +
-           " kg) at drift_speed sink " + num(sink) + " m into the cone, not below r / 2 = " + num(0.5 * r) +
-           " m; allowed range (" + num(mass * std::pow(p.drift_speed / (0.5 * r), 2)) + ", inf) N/m");
+      io::refuse("contact_stiffness = ", p.contact_stiffness, " N/m lets a mean floe (", mass,
+                 " kg) at drift_speed sink ", sink, " m into the cone, not below r / 2 = ", 0.5 * r,
+                 " m; allowed range (", mass * std::pow(p.drift_speed / (0.5 * r), 2), ", inf) N/m");
     try {
       geometry::check(f);
     } catch (const std::invalid_argument& e) {
-      fail(std::string("floe field: ") + e.what());
+      io::refuse("floe field: ", e.what());
     }
   }
 
@@ -224,17 +218,13 @@ struct BrokenIceCone {
     try {
       f = geometry::make_floe_field(field_params(p));
     } catch (const std::runtime_error& e) {
-      throw io::ParameterError(std::string("floe field: ") + e.what());
+      io::refuse("floe field: ", e.what());
     }
-    if (f.min_clearance < 0) {
-      char b[64];
-      std::snprintf(b, sizeof b, "%.6g", p.concentration);
-      throw io::ParameterError("concentration = " + std::string(b) +
-                               " leaves a dilated floe outside its Voronoi cell (clearance " +
-                               std::to_string(f.min_clearance) +
-                               " m < 0), so floes would overlap at the start; lower the concentration or "
-                               "dilation_ratio (allowed: concentrations whose every floe clears its cell)");
-    }
+    if (f.min_clearance < 0)
+      io::refuse("concentration = ", p.concentration, " leaves a dilated floe outside its Voronoi cell (clearance ",
+                 std::to_string(f.min_clearance),
+                 " m < 0), so floes would overlap at the start; lower the concentration or "
+                 "dilation_ratio (allowed: concentrations whose every floe clears its cell)");
     return f;
   }
 

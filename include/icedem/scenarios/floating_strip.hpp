@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "icedem/engine/simulation.hpp"
+#include "icedem/io/check.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/scenarios/floating_sheet.hpp"
 #include "icedem/scenarios/level_ice.hpp"
@@ -104,15 +105,15 @@ struct FloatingStrip {
   }
 
   static void check(const Params& p) {
-    auto fail = [](const std::string& m) { throw io::ParameterError(m); };
     const Beam b = beam(p);
     // The strip must be long against 1 / lambda: 3 / lambda beyond the load on each loaded side.
     const double need = (p.mode == "static" && p.load_at == "centre" ? 6.0 : 3.0) / b.lambda;
     if (p.mode != "vibration" && p.length < need)
-      fail("length = " + std::to_string(p.length) + " m is short for a beam on elastic foundation of 1/lambda = " +
-           std::to_string(1 / b.lambda) + " m; allowed range [" + std::to_string(need) + ", inf) m");
+      io::refuse("length = ", std::to_string(p.length),
+                 " m is short for a beam on elastic foundation of 1/lambda = ", std::to_string(1 / b.lambda),
+                 " m; allowed range [", std::to_string(need), ", inf) m");
     if (p.width < 4 * p.radius)
-      fail("width = " + std::to_string(p.width) + " m holds fewer than 2 spheres; allowed range [4 radius, inf)");
+      io::refuse("width = ", std::to_string(p.width), " m holds fewer than 2 spheres; allowed range [4 radius, inf)");
   }
 
   /// First free-free bending mode of a beam of length L: beta L = 4.7300 and its shape at s in

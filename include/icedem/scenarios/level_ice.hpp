@@ -15,6 +15,7 @@
 #include "icedem/contact/material.hpp"
 #include "icedem/engine/memory.hpp"
 #include "icedem/engine/settings.hpp"
+#include "icedem/io/check.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/math/constants.hpp"
 #include "icedem/scenarios/floating_sheet.hpp"
@@ -142,13 +143,9 @@ inline double added_mass_length(const LevelIceParams& ice, const WaterParams& wa
 /// room of 3 HCP layers, h >= 2 r (1 + 2 sqrt(2/3)) = 5.27 r. Throws io::ParameterError naming
 /// `thickness` and its range.
 inline void check_layers(const LevelIceParams& ice) {
-  if (hcp_layers(ice.thickness, ice.radius) < 3) {
-    char b[256];
-    std::snprintf(b, sizeof b,
-                  "thickness = %.6g m holds fewer than 3 sphere layers of radius %.6g m; allowed range [%.6g, 10] m",
-                  ice.thickness, ice.radius, 2 * ice.radius * (1 + 2 * std::sqrt(2.0 / 3.0)));
-    throw io::ParameterError(b);
-  }
+  if (hcp_layers(ice.thickness, ice.radius) < 3)
+    io::refuse("thickness = ", ice.thickness, " m holds fewer than 3 sphere layers of radius ", ice.radius,
+               " m; allowed range [", 2 * ice.radius * (1 + 2 * std::sqrt(2.0 / 3.0)), ", 10] m");
 }
 
 /// Spheres in a sheet of ice over length x width (m), from its volume, the packing's solid

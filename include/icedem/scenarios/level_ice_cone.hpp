@@ -26,6 +26,7 @@
 #include "icedem/engine/run.hpp"
 #include "icedem/engine/simulation.hpp"
 #include "icedem/geometry/generators.hpp"
+#include "icedem/io/check.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/probes/basic.hpp"
@@ -129,54 +130,49 @@ struct LevelIceCone {
 
   /// Geometric checks that no single range can express; refused before any work starts.
   static void check(const Params& p) {
-    auto fail = [](const std::string& m) { throw io::ParameterError(m); };
-    auto num = [](double x) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.6g", x);
-      return std::string(b);
-    };
     if (p.neck_diameter >= p.diameter)
-      fail("neck_diameter = " + num(p.neck_diameter) + " m must be below diameter = " + num(p.diameter) +
-           " m (allowed range (0, diameter))");
+      io::refuse("neck_diameter = ", p.neck_diameter, " m must be below diameter = ", p.diameter,
+                 " m (allowed range (0, diameter))");
     level_ice::check_layers(p);
     p.check_times(p.t_end, p.frame_every);
     if (p.sheet_width < p.diameter)
-      fail("sheet_width = " + num(p.sheet_width) + " m is narrower than the cone diameter " + num(p.diameter) +
-           " m: the sheet would not load the whole structure; allowed range [diameter, inf)");
+      io::refuse("sheet_width = ", p.sheet_width, " m is narrower than the cone diameter ", p.diameter,
+                 " m: the sheet would not load the whole structure; allowed range [diameter, inf)");
     const double travel = drift_distance(p, p.t_end);
     if (travel <= p.gap)
-      fail("the ice sheet does not reach the structure: its drift by t_end, drift_speed x (t_end - ramp_time / 2) = " +
-           num(travel) + " m, is not above gap = " + num(p.gap) + " m");
+      io::refuse(
+          "the ice sheet does not reach the structure: its drift by t_end, drift_speed x (t_end - ramp_time / 2) = ",
+          travel, " m, is not above gap = ", p.gap, " m");
     if (p.resume && p.frame_every > 0)
-      fail("resume = 1 with frame_every = " + num(p.frame_every) +
-           " s: a resumed run does not continue the VTK frame series; allowed: frame_every = 0 when resuming");
-    if (p.sheet_length < 8 * p.radius) fail("sheet_length = " + num(p.sheet_length) + " m must be at least 8 radii");
+      io::refuse("resume = 1 with frame_every = ", p.frame_every,
+                 " s: a resumed run does not continue the VTK frame series; allowed: frame_every = 0 when resuming");
+    if (p.sheet_length < 8 * p.radius) io::refuse("sheet_length = ", p.sheet_length, " m must be at least 8 radii");
     if (p.feed_length > 0) {
       if (p.drive_free_heave)
-        fail("drive_free_heave = 1 with feed_length = " + num(p.feed_length) +
-             " m: the fed reservoir is rigid; allowed: drive_free_heave = 0 with feed, or feed_length = 0");
+        io::refuse("drive_free_heave = 1 with feed_length = ", p.feed_length,
+                   " m: the fed reservoir is rigid; allowed: drive_free_heave = 0 with feed, or feed_length = 0");
       // The reservoir must outlast the run: it drifts into the domain at the drift speed.
       if (travel >= p.feed_length - 4 * p.radius)
-        fail("feed_length = " + num(p.feed_length) + " m cannot keep up with the drift: the ice drifts " + num(travel) +
-             " m by t_end; allowed range (" + num(travel + 4 * p.radius) + ", inf) m, or 0 for no feed");
+        io::refuse("feed_length = ", p.feed_length, " m cannot keep up with the drift: the ice drifts ", travel,
+                   " m by t_end; allowed range (", travel + 4 * p.radius, ", inf) m, or 0 for no feed");
     } else {
       // The two driven rear rows (4 radii) are rigid: they must not reach the cone face.
       const double reach = p.sheet_length - 4 * p.radius + p.gap;
       if (travel >= reach)
-        fail("the drift by t_end, " + num(travel) +
-             " m, would drive the rigid rear rows of the sheet into the cone; "
-             "allowed range (gap, sheet_length - 4 radius + gap) = (" +
-             num(p.gap) + ", " + num(reach) + ") m, or a feed_length");
+        io::refuse("the drift by t_end, ", travel,
+                   " m, would drive the rigid rear rows of the sheet into the cone; "
+                   "allowed range (gap, sheet_length - 4 radius + gap) = (",
+                   p.gap, ", ", reach, ") m, or a feed_length");
     }
     if (p.sponge_width > 0 && 2 * p.sponge_width >= p.sheet_width)
-      fail("sponge_width = " + num(p.sponge_width) +
-           " m: the bands on both sides would cover the sheet; allowed range [0, " + num(p.sheet_width / 2) + ") m");
+      io::refuse("sponge_width = ", p.sponge_width,
+                 " m: the bands on both sides would cover the sheet; allowed range [0, ", p.sheet_width / 2, ") m");
     if (p.sponge_width > 0 && p.sponge_width >= p.sheet_length)
-      fail("sponge_width = " + num(p.sponge_width) + " m is not below sheet_length = " + num(p.sheet_length) +
-           " m: the rear band would cover the domain");
+      io::refuse("sponge_width = ", p.sponge_width, " m is not below sheet_length = ", p.sheet_length,
+                 " m: the rear band would cover the domain");
     if (p.sink_distance > 0 && p.sink_distance <= p.diameter / 2)
-      fail("sink_distance = " + num(p.sink_distance) + " m lies inside the cone's waterline radius " +
-           num(p.diameter / 2) + " m; allowed range (" + num(p.diameter / 2) + ", inf) m, or 0");
+      io::refuse("sink_distance = ", p.sink_distance, " m lies inside the cone's waterline radius ", p.diameter / 2,
+                 " m; allowed range (", p.diameter / 2, ", inf) m, or 0");
   }
 
   /// Drift speed at time t (the linear start-up ramp), m/s, and the distance drifted by t, m.

@@ -5,10 +5,10 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 
 #include "icedem/engine/run.hpp"
+#include "icedem/io/check.hpp"
 #include "icedem/io/params.hpp"
 
 namespace icedem::scenarios {
@@ -50,22 +50,16 @@ struct RunParams {
   /// explicit dt that needs more steps than a run can count (max_run_steps). checkpoint_every
   /// above t_end is allowed: the run then writes none, as with 0.
   void check_times(double t_end, double frame_every) const {
-    auto num = [](double x) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.6g", x);
-      return std::string(b);
-    };
-    auto fail = [](const std::string& m) { throw io::ParameterError(m); };
     if (!(sample_every < t_end))
-      fail("sample_every = " + num(sample_every) + " s gives no record before t_end = " + num(t_end) +
-           " s; allowed range (0, " + num(t_end) + ") s");
+      io::refuse("sample_every = ", sample_every, " s gives no record before t_end = ", t_end, " s; allowed range (0, ",
+                 t_end, ") s");
     if (frame_every > t_end)
-      fail("frame_every = " + num(frame_every) + " s gives no frame after the first before t_end = " + num(t_end) +
-           " s; allowed range (0, " + num(t_end) + "] s, or 0 for no frames");
+      io::refuse("frame_every = ", frame_every, " s gives no frame after the first before t_end = ", t_end,
+                 " s; allowed range (0, ", t_end, "] s, or 0 for no frames");
     if (dt > 0 && !(t_end / dt <= double(max_run_steps)))
-      fail("dt = " + num(dt) + " s needs " + num(t_end / dt) + " steps to t_end = " + num(t_end) +
-           " s, more than a run can count (" + num(double(max_run_steps)) + "); allowed range [" +
-           num(t_end / double(max_run_steps)) + ", critical] s, or dt = 0 for dt_safety x critical");
+      io::refuse("dt = ", dt, " s needs ", t_end / dt, " steps to t_end = ", t_end, " s, more than a run can count (",
+                 double(max_run_steps), "); allowed range [", t_end / double(max_run_steps),
+                 ", critical] s, or dt = 0 for dt_safety x critical");
   }
 
   /// Those keys, for messages.

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -22,6 +21,7 @@
 #include "icedem/geometry/hull.hpp"
 #include "icedem/geometry/mesh_tools.hpp"
 #include "icedem/geometry/stl.hpp"
+#include "icedem/io/check.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/probes/basic.hpp"
@@ -145,14 +145,14 @@ struct ShipLevelIce {
         // check_hull_params names "HullParams.<field>": here the key is hull.<field>.
         std::string m = e.what();
         for (std::size_t at; (at = m.find("HullParams.")) != std::string::npos;) m.replace(at, 11, "hull.");
-        throw io::ParameterError(m);
+        io::refuse(m);
       }
     }
     auto mesh = geometry::read_stl(p.hull.stl);
     geometry::require_closed(mesh, "hull.stl = " + p.hull.stl);
     if (!(geometry::signed_volume(mesh) > 0))
-      throw io::ParameterError("hull.stl = " + p.hull.stl +
-                               " is oriented inward (signed volume <= 0); allowed: a closed mesh with outward normals");
+      io::refuse("hull.stl = ", p.hull.stl,
+                 " is oriented inward (signed volume <= 0); allowed: a closed mesh with outward normals");
     mesh.name = "hull";
     return mesh;
   }
@@ -212,16 +212,10 @@ struct ShipLevelIce {
 
   /// Checks no single range can express; refused before any work starts (io::ParameterError).
   static void check(const Params& p) {
-    auto fail = [](const std::string& m) { throw io::ParameterError(m); };
-    auto num = [](double x) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.6g", x);
-      return std::string(b);
-    };
     level_ice::check_layers(p);
     if (!(p.ice_density < p.water_density))
-      fail("ice_density = " + num(p.ice_density) + " kg/m^3 must be below water_density = " + num(p.water_density) +
-           " kg/m^3 for the ice to float; allowed range (0, water_density)");
+      io::refuse("ice_density = ", p.ice_density, " kg/m^3 must be below water_density = ", p.water_density,
+                 " kg/m^3 for the ice to float; allowed range (0, water_density)");
     const auto hull = hull_mesh(p);
     const auto box = geometry::bounding_box(hull);
     const double band = p.edge_hold ? hold_band(p) : 0.0;
@@ -233,42 +227,44 @@ struct ShipLevelIce {
     // bow breaks turn on edge along the hull (Lindqvist 1989's submersion term) and need about h.
     const double strip = p.edge_hold ? 2 * p.radius : 0.0;
     if (!(p.field_width > beam + 2 * (band + strip)))
-      fail("field_width = " + num(p.field_width) + " m leaves no channel for the hull's beam " + num(beam) +
-           " m between the held side bands of " + num(band) + " m each" +
-           (p.edge_hold ? " and a free strip one sphere across (" + num(strip) + " m) beside the hull" : "") +
-           "; allowed range (" + num(beam + 2 * (band + strip)) + ", inf) m");
+      io::refuse("field_width = ", p.field_width, " m leaves no channel for the hull's beam ", beam,
+                 " m between the held side bands of ", band, " m each",
+                 p.edge_hold
+                     ? " and a free strip one sphere across (" + io::message_number(strip) + " m) beside the hull"
+                     : "",
+                 "; allowed range (", beam + 2 * (band + strip), ", inf) m");
     if (!(box.lo.z < -ice_draft(p) + p.thickness && box.hi.z > -ice_draft(p)))
-      fail("the hull (z from " + num(box.lo.z) + " to " + num(box.hi.z) +
-           " m) does not cut the ice's thickness; the ice lies at z in [" + num(-ice_draft(p)) + ", " +
-           num(p.thickness - ice_draft(p)) + "] m: check hull.draft and hull.depth (or the STL's axes)");
+      io::refuse("the hull (z from ", box.lo.z, " to ", box.hi.z,
+                 " m) does not cut the ice's thickness; the ice lies at z in [", -ice_draft(p), ", ",
+                 p.thickness - ice_draft(p), "] m: check hull.draft and hull.depth (or the STL's axes)");
     const Layout l = layout(p, hull);
     p.check_times(end_time(p, l), p.frame_every);
     if (!(p.field_length > l.bow_in_ice))
-      fail("field_length = " + num(p.field_length) + " m is not longer than the bow in the ice, " + num(l.bow_in_ice) +
-           " m: the whole bow is never in the ice; allowed range (" + num(l.bow_in_ice) + ", inf) m");
+      io::refuse("field_length = ", p.field_length, " m is not longer than the bow in the ice, ", l.bow_in_ice,
+                 " m: the whole bow is never in the ice; allowed range (", l.bow_in_ice, ", inf) m");
     if (p.t_end > 0 && !(travel(p, p.t_end) > p.gap))
-      fail("t_end = " + num(p.t_end) + " s: the hull travels " + num(travel(p, p.t_end)) +
-           " m by then and never reaches the ice " + num(p.gap) + " m ahead; allowed range (" +
-           num(time_of_travel(p, p.gap)) + ", inf) s at speed = " + num(p.speed) + " m/s, or t_end = 0");
+      io::refuse("t_end = ", p.t_end, " s: the hull travels ", travel(p, p.t_end),
+                 " m by then and never reaches the ice ", p.gap, " m ahead; allowed range (", time_of_travel(p, p.gap),
+                 ", inf) s at speed = ", p.speed, " m/s, or t_end = 0");
     // The design formulas' own limits (angles below 90 deg; Lindqvist: a friction the stem's
     // wedge can overcome), before the run rather than in its summary.
     try {
       (void)lindqvist(p);
       (void)riska(p);
     } catch (const std::invalid_argument& e) {
-      fail(std::string("the design formulas refuse this hull and ice: ") + e.what() +
-           "; check hull.stem_angle and hull.entrance_angle (allowed (0, 90) deg) and structure_friction");
+      io::refuse("the design formulas refuse this hull and ice: ", e.what(),
+                 "; check hull.stem_angle and hull.entrance_angle (allowed (0, 90) deg) and structure_friction");
     }
     if (p.resume && !std::filesystem::exists(std::filesystem::path(p.output_dir) / "checkpoint.bin"))
-      fail("resume = 1: " + (std::filesystem::path(p.output_dir) / "checkpoint.bin").string() +
-           " does not exist (a run with wall_limit or checkpoint_every writes it); allowed: resume = 0");
+      io::refuse("resume = 1: ", (std::filesystem::path(p.output_dir) / "checkpoint.bin").string(),
+                 " does not exist (a run with wall_limit or checkpoint_every writes it); allowed: resume = 0");
     if (p.resume && p.frame_every > 0)
-      fail("resume = 1 with frame_every = " + num(p.frame_every) +
-           " s: a resumed run does not continue the VTK frame series; allowed: frame_every = 0 when resuming");
+      io::refuse("resume = 1 with frame_every = ", p.frame_every,
+                 " s: a resumed run does not continue the VTK frame series; allowed: frame_every = 0 when resuming");
     if (p.sponge_width > 0 && !(p.sponge_width < 0.5 * (p.field_width - beam)))
-      fail("sponge_width = " + num(p.sponge_width) +
-           " m: the side bands would reach the hull's path; allowed range [0, " + num(0.5 * (p.field_width - beam)) +
-           ") m");
+      io::refuse("sponge_width = ", p.sponge_width,
+                 " m: the side bands would reach the hull's path; allowed range [0, ", 0.5 * (p.field_width - beam),
+                 ") m");
   }
 
   /// Builds the field, its held side bands and bonds, the moving hull and the water.

@@ -18,6 +18,7 @@
 #include "icedem/engine/simulation.hpp"
 #include "icedem/geometry/generators.hpp"
 #include "icedem/geometry/mesh_tools.hpp"
+#include "icedem/io/check.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/file.hpp"
 #include "icedem/io/params.hpp"
@@ -159,15 +160,14 @@ struct ThreePointBending {
   };
 
   static void check(const Params& p) {
-    auto fail = [](const std::string& m) { throw io::ParameterError(m); };
     if (p.fit_low >= p.fit_high)
-      fail("fit_low = " + std::to_string(p.fit_low) + " must be below fit_high = " + std::to_string(p.fit_high));
+      io::refuse("fit_low = ", std::to_string(p.fit_low), " must be below fit_high = ", std::to_string(p.fit_high));
     if (p.diameter > std::min(p.width, p.depth) / 2)
-      fail("diameter = " + std::to_string(p.diameter) +
-           " m leaves fewer than 2 spheres across the beam; allowed "
-           "range (0, min(width, depth) / 2]");
+      io::refuse("diameter = ", std::to_string(p.diameter),
+                 " m leaves fewer than 2 spheres across the beam; allowed "
+                 "range (0, min(width, depth) / 2]");
     if (p.span < 2 * p.depth)
-      fail("span = " + std::to_string(p.span) + " m is below 2 depths; allowed range [2 depth, inf) (a beam)");
+      io::refuse("span = ", std::to_string(p.span), " m is below 2 depths; allowed range [2 depth, inf) (a beam)");
   }
 
   /// Beam length, m.

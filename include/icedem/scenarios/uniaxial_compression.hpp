@@ -17,6 +17,7 @@
 #include "icedem/engine/run.hpp"
 #include "icedem/engine/simulation.hpp"
 #include "icedem/geometry/generators.hpp"
+#include "icedem/io/check.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/file.hpp"
 #include "icedem/io/params.hpp"
@@ -88,13 +89,12 @@ struct UniaxialCompression {
 
   /// Checks that no single range can express; refused before any work starts.
   static void check(const Params& p) {
-    auto fail = [](const std::string& m) { throw io::ParameterError(m); };
     if (p.fit_low >= p.fit_high)
-      fail("fit_low = " + std::to_string(p.fit_low) + " must be below fit_high = " + std::to_string(p.fit_high));
+      io::refuse("fit_low = ", std::to_string(p.fit_low), " must be below fit_high = ", std::to_string(p.fit_high));
     if (p.diameter > std::min(p.side, p.height) / 2)
-      fail("diameter = " + std::to_string(p.diameter) +
-           " m leaves fewer than 2 spheres across the specimen; allowed "
-           "range (0, min(side, height) / 2]");
+      io::refuse("diameter = ", std::to_string(p.diameter),
+                 " m leaves fewer than 2 spheres across the specimen; allowed "
+                 "range (0, min(side, height) / 2]");
   }
 
   /// The specimen's spheres (without building a simulation): counts and solid fraction.
