@@ -2,8 +2,9 @@
 // Level ice drifting against an upward-breaking conical platform leg (source paper sec. 3.1).
 // Over 600 lines: its Params hold some 60 described parameters (sheet, packing, bonds, water,
 // cone, run control) and its summary the load, window, spectrum, crack and design-code
-// statistics; the run itself is probes and run_until. The printed summary is still here
-// (engine-house issue, item 4: it moves to the program with the sheet builder's split).
+// statistics; the run itself is probes and run_until. The printed summary is still here, the
+// one left in scenarios/: tests/physics/test_cone_scenario.cpp checks that a part of a run
+// stopped by wall_limit is not judged and says how to go on.
 #pragma once
 
 #include <chrono>

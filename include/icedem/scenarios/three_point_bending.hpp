@@ -6,7 +6,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -383,35 +382,6 @@ struct ThreePointBending {
     q.loader_speed = p.loader_speed / 2;
     return rerun_at_half_rate<ThreePointBending, Config>(
         q, r, [](const Result& x) { return x.flexural_strength; }, log);
-  }
-
-  /// Prints sigma_f, E and the checks; returns 0 for a physical run (positive modulus and
-  /// strength, the beam failed, kinetic energy at the top of the E window below 2 % of the
-  /// elastic energy: the steady motion of the beam alone gives 0.25 % at the default speed).
-  static int print_summary(std::ostream& os, const Result& r, const Params& p, const RateCheck& c = {}) {
-    char buf[1200];
-    std::snprintf(buf, sizeof buf,
-                  "sigma_f = %.4g Pa (F_max = %.4g N, beam deflection %.4g m); at the first bond break %.4g Pa\n"
-                  "E = %.4g Pa from the beam deflection (fit %g-%g of F_max, %zu points, R^2 = %.5f)\n"
-                  "E_loader = %.4g Pa from the loader travel (R^2 = %.5f)\n"
-                  "broken bonds %zu of %zu, %.1f %% within the middle third, first at x = %.4g m\n"
-                  "quasi-static check: kinetic / elastic energy %.3g at the top of the E window (max %.3g in the "
-                  "window, %.3g up to the peak; the beam's steady motion v^2 m shape^2 / 2 is part of it)\n"
-                  "%zu spheres, %llu steps of %.3g s, run time %.2f s%s\n",
-                  r.flexural_strength, r.peak_force, r.deflection_at_peak, r.first_crack_strength, r.youngs_modulus,
-                  p.fit_low, p.fit_high, r.fit_points, r.fit_r2, r.youngs_modulus_loader, r.loader_r2, r.broken,
-                  r.bonds, 100 * r.middle_third_fraction, r.first_break_x, r.window_top_kinetic_ratio,
-                  r.elastic_kinetic_ratio, r.max_kinetic_ratio, r.particles, static_cast<unsigned long long>(r.steps),
-                  r.dt, r.wall_s, r.failed ? "" : "\nwarning: the beam did not fail before max_travel");
-    os << buf;
-    if (c.done) {
-      std::snprintf(buf, sizeof buf, "at half the loading rate: sigma_f = %.4g Pa (%+.2f %%), E = %.4g Pa (%+.2f %%)\n",
-                    c.strength, 100 * c.strength_change, c.modulus, 100 * c.modulus_change);
-      os << buf;
-    }
-    const bool ok = (!c.done || std::abs(c.strength_change) < 0.05) && r.youngs_modulus > 0 &&
-                    r.flexural_strength > 0 && r.failed && r.window_top_kinetic_ratio < 0.02;
-    return ok ? 0 : 1;
   }
 };
 
