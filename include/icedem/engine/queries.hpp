@@ -227,7 +227,11 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
     return h;
   }
 
-  /// Bytes held on the backend by the step's arrays (benchmarks report it per element).
+  /// Bytes held on the backend by the state's columns (engine/state.hpp, neighbor/pair_list.hpp)
+  /// at their capacity, the lists of the previous rebuild included: what engine/memory.hpp's
+  /// ColumnBytes estimates (tests/unit/test_limits.cpp compares them). Not counted: the shape's
+  /// table, the pair-material table, the reductions' scratch (about a value per 16 rows).
+  /// Benchmarks report it per element.
   std::size_t device_bytes() const {
     std::size_t b = 0;
     auto add = [&](const auto& v) { b += v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
@@ -246,13 +250,20 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
     add(elements_.flags);
     add(elements_.q);
     add(elements_.inv_principal);
+    add(elements_.water_cell);
     add(geometry_);
     add(contacts_.rows.i);
     add(contacts_.rows.j);
     add(contacts_.rows.offset);
     add(contacts_.rows.by_j);
     add(contacts_.rows.offset_j);
+    add(contacts_.old_rows.i);
+    add(contacts_.old_rows.j);
+    add(contacts_.old_rows.offset);
+    add(contacts_.old_rows.by_j);
+    add(contacts_.old_rows.offset_j);
     add(contacts_.history);
+    add(contacts_.old_history);
     add(contacts_.out.force);
     add(contacts_.out.torque_i);
     add(contacts_.out.energy);
@@ -272,9 +283,23 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
     add(cells_.sorted);
     add(cells_.begin);
     add(cells_.end);
+    add(walls_.reference);
+    add(walls_.current);
+    add(walls_.wall_of);
+    add(walls_.material);
+    add(walls_.begin);
+    add(walls_.motion);
+    add(walls_.grid);
+    add(walls_.grid_cell_begin);
+    add(walls_.grid_cell_triangles);
+    add(walls_.box_lo);
+    add(walls_.box_hi);
     add(walls_.offset);
+    add(walls_.old_offset);
     add(walls_.triangle);
+    add(walls_.old_triangle);
     add(walls_.history);
+    add(walls_.old_history);
     add(walls_.force);
     add(walls_.moment);
     add(walls_.torque);
