@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: MIT
 // Limits checked before any work: the run's times (no record, no frame, too many steps) and the
-// memory a model needs against the memory the machine has.
+// memory a model needs against the memory the machine has, its estimate against a built model's.
+#include <cstddef>
 #include <optional>
 #include <string>
 
+#include "icedem/backends/serial.hpp"
 #include "icedem/engine/memory.hpp"
+#include "icedem/engine/simulation.hpp"
 #include "icedem/scenarios/level_ice.hpp"
+#include "icedem/scenarios/level_ice_cone.hpp"
 #include "icedem/scenarios/run_params.hpp"
 #include "support/doctest_config.hpp"
 
@@ -97,4 +101,47 @@ TEST_CASE("memory: a sheet too large for the machine is refused before its packi
   CHECK(what.find("make the sheet smaller or the spheres larger (radius)") != std::string::npos);
   // Unknown memory: not checked, and no allocation happens here either way.
   CHECK_NOTHROW(scenarios::level_ice::check_sheet_memory(ice, 2.5, 1e6, std::nullopt));
+}
+
+TEST_CASE("memory: the estimate from the counts and ColumnBytes is what a built sheet holds on its backend") {
+  using Config = Policies<shapes::Sphere<double>, contact::HertzMindlin<double>, bonds::ParallelBond<double>,
+                          integrators::VelocityVerlet, backends::Serial>;
+  using Cone = scenarios::LevelIceCone;
+  // The cone scenario's CI-sized sheet (tests/physics/test_cone_scenario.cpp), 0.5 m x 0.4 m:
+  // water cells, bonds, contact pairs (bonds only below gaps of 0.1 r, so the wider gaps within
+  // the skin are pairs), the cone's triangles; drifting from the start, 0.05 m off the cone and
+  // without side walls, so that its lists are rebuilt and no element is near a wall.
+  Cone::Params p;
+  p.sheet_length = 0.5;
+  p.sheet_width = 0.4;
+  p.diameter = 0.2;
+  p.neck_diameter = 0.1;
+  p.gap = 0.05;
+  p.confined = 0;
+  p.t_end = 0.15;
+  p.ramp_time = 0;
+  p.packing.bond_tolerance = 0.1;
+  p.frame_every = 0;
+  auto sim = Cone::build<Config>(p);
+  // Three rebuilds (about 500 steps, 5 mm of drift): the previous rebuild's lists, which the
+  // estimate counts as large as the current ones, are a list of this sheet too.
+  for (int k = 0; k < 3000 && sim.rebuild_count() < 3; ++k) sim.step();
+  REQUIRE(sim.rebuild_count() >= 3);
+  ModelCounts n{.elements = double(sim.size()), .bonds = double(sim.bond_count()), .pairs = double(sim.pair_count())};
+  for (unsigned w = 0; w < sim.wall_count(); ++w) n.wall_triangles += double(sim.wall_triangles(w).size());
+  REQUIRE(n.bonds > 0);
+  REQUIRE(n.pairs > 0);
+  REQUIRE(n.wall_triangles > 0);
+  const auto e =
+      estimate_memory<double, bonds::ParallelBond<double>::State, contact::HertzMindlin<double>::History>(n, true);
+  const double held = double(sim.device_bytes());
+  INFO("elements ", n.elements, ", bonds ", n.bonds, ", pairs ", n.pairs, ", triangles ", n.wall_triangles,
+       ": estimate ", e.device_bytes, " B, held ", held, " B");
+  // Within 1 %: measured 0.25 % (473 elements, 1345 bonds, 253 pairs, 480 triangles), the
+  // columns sized otherwise than one entry per element, bond, pair or triangle: the triangle
+  // grid's 2.6 entries per cone triangle (+0.55 %) and the cell index's 0.46 cells per element
+  // (-0.36 %), each wall's motion, grid and box and each row index's one entry more (+0.06 %).
+  // Capacity beyond size (a vector regrown by a later rebuild) is none here; a column the
+  // estimate missed would show: the water cells alone are 2 % of these bytes.
+  CHECK(held == doctest::Approx(e.device_bytes).epsilon(0.01));
 }

@@ -29,13 +29,18 @@ struct ModelCounts {
 
 /// Bytes per element, bond, contact pair and wall triangle of the backend's columns, for scalar
 /// T, bond state BondState and contact history History: each term one column of
-/// engine/state.hpp or neighbor/pair_list.hpp.
+/// engine/state.hpp or neighbor/pair_list.hpp, what Simulation::device_bytes() sums at their
+/// capacity (tests/unit/test_limits.cpp: within 1 % on a small sheet). Not counted: the
+/// element-wall candidate rows, a strip of elements along each wall (the cone's CI sheet
+/// between its side walls, 5 mm off the cone: 77 rows, 4 % of its bytes), each wall's motion,
+/// grid and box, and the reductions' scratch.
 template <class T, class BondState, class History>
 struct ColumnBytes {
   using V3 = math::Vec3<T>;
   /// ElementColumns: x, v, w, f, t, f_ext, x_ref (7 Vec3), radius, mass, inv_mass, inv_inertia
   /// (4 T), material, flags, water_cell; the cell index: key, sorted id, and a cell's begin and
-  /// end (at most one cell per element); the rows by element of the contact list and its
+  /// end counted once per element (the grid has up to 4 cells per element, CellGrid::make in
+  /// Simulation::rebuild; a dense sheet about 0.5); the rows by element of the contact list and its
   /// previous copy (offset, offset_j each), of the bonds (offset, offset_j) and of the wall
   /// contacts and their previous copy (offset, old_offset).
   static constexpr std::size_t element = 7 * sizeof(V3) + 4 * sizeof(T) + sizeof(unsigned) + sizeof(unsigned char) +
@@ -49,8 +54,8 @@ struct ColumnBytes {
   /// old_history, out (force, torque_i, energy).
   static constexpr std::size_t pair =
       2 * (2 * sizeof(Index) + sizeof(PairIndex)) + 2 * sizeof(History) + 2 * sizeof(V3) + sizeof(T);
-  /// WallColumns: reference and current placement, wall_of, and about one entry of the wall's
-  /// triangle grid.
+  /// WallColumns: reference and current placement, wall_of, and one entry of the wall's
+  /// triangle grid (a triangle in several grid cells has more: the cone's have 2.6).
   static constexpr std::size_t triangle = 2 * sizeof(Triangle<T>) + 2 * sizeof(unsigned);
   /// The host's copies while a model is built and initialised (engine/model.hpp: x, v, w, f_ext,
   /// radius, material, flags, water cell; initialize(): mass, inv_mass, inv_inertia), and the
