@@ -63,6 +63,9 @@ struct Checkpoint {
     a.array("pair_force", to_host(s.contacts_.out.force));
     a.array("pair_torque_i", to_host(s.contacts_.out.torque_i));
     a.array("pair_energy", to_host(s.contacts_.out.energy));
+    // The contact pass's record of each pair (several points per pair): what the run guard's
+    // first check after a restore reads, as the uncut run's check at that step did.
+    if constexpr (Sim::contacts_per_pair > 1) a.array("pair_status", to_host(s.contacts_.status));
     a.array("bond_state", to_host(s.bonds_.state));
     a.array("bond_force", to_host(s.bonds_.out.force));
     a.array("bond_torque_i", to_host(s.bonds_.out.torque_i));
@@ -89,7 +92,7 @@ struct Checkpoint {
   /// check_run throws on (when given); and contents no run can produce: a time that is not
   /// step x dt (the one invariant step() keeps), negative or not finite, a rebuild count or a
   /// build time beyond the step, positions, velocities, forces or loads that are not finite,
-  /// lists that do not fit together, flags or bond breaks that no run could give.
+  /// lists that do not fit together, flags, bond breaks or pair statuses that no run could give.
   template <class Sim>
   static void restore(Sim& s, const std::filesystem::path& path,
                       const std::function<void(std::string_view run)>& check_run = {}) {
@@ -137,6 +140,8 @@ struct Checkpoint {
     auto phist = a.array<PairSlot>("pair_history", np * Sim::contacts_per_pair);
     auto pf = a.array<V3>("pair_force", np), pti = a.array<V3>("pair_torque_i", np);
     auto pe = a.array<T>("pair_energy", np);
+    std::vector<shapes::PairStatus<T>> pstatus;
+    if constexpr (Sim::contacts_per_pair > 1) pstatus = a.array<shapes::PairStatus<T>>("pair_status", np);
     auto bstate = a.array<BondState>("bond_state", nb);
     auto bf = a.array<V3>("bond_force", nb), bti = a.array<V3>("bond_torque_i", nb);
     auto be = a.array<T>("bond_energy", nb);
@@ -200,6 +205,9 @@ struct Checkpoint {
     all_finite(pf, "the force", "pair");
     all_finite(pti, "the torque", "pair");
     all_finite(pe, "the energy", "pair");
+    for (std::size_t k = 0; k < pstatus.size(); ++k)  // a depth is an overlap ratio, a flag 0 or 1
+      if (!(pstatus[k].depth >= T(0) && std::isfinite(pstatus[k].depth)) || pstatus[k].intersecting > 1u)
+        bad("the contact status of pair " + std::to_string(k) + " is not one a step writes");
     all_finite(bf, "the force", "bond");
     all_finite(bti, "the torque", "bond");
     all_finite(be, "the energy", "bond");
@@ -267,6 +275,7 @@ struct Checkpoint {
     from_host(s.contacts_.out.force, pf);
     from_host(s.contacts_.out.torque_i, pti);
     from_host(s.contacts_.out.energy, pe);
+    if constexpr (Sim::contacts_per_pair > 1) from_host(s.contacts_.status, pstatus);
     from_host(s.bonds_.state, bstate);
     from_host(s.bonds_.out.force, bf);
     from_host(s.bonds_.out.torque_i, bti);

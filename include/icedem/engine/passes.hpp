@@ -113,13 +113,15 @@ ICEDEM_HD ICEDEM_INLINE void element_contact(const ElementView<T>& e, Index i, I
 /// torques and energies are summed in emission order into the pair's slot p: no atomics, the
 /// same sum on every backend. The K history slots of the pair are `slots`; a key the shape no
 /// longer emits leaves its history behind. A shape emits at most K points (its contract). A
-/// shape with a table reads it through `table` (shapes::TabledShape).
+/// shape with a table reads it through `table` (shapes::TabledShape). The shape's PairStatus
+/// of the pair (cores intersecting, points dropped beyond K, depth) goes to `status[p]`, one
+/// plain store per pair and step, which the run guard's health reduces in a fixed order.
 template <class Shape, class Law, class T>
 ICEDEM_HD ICEDEM_INLINE void element_contacts(const ElementView<T>& e, const typename Shape::Geometry* geometry,
                                               const shapes::table_view_t<Shape>& table, Index i, Index j,
                                               neighbor::KeyedHistory<typename Law::History>* slots,
                                               const MaterialTable<T>& materials, const Law& law, T dt,
-                                              const PairOut<T>& out, PairIndex p) {
+                                              const PairOut<T>& out, shapes::PairStatus<T>* status, PairIndex p) {
   constexpr int K = Shape::max_contacts_per_pair;
   using Slot = neighbor::KeyedHistory<typename Law::History>;
   Slot old[K], next[K];
@@ -131,7 +133,7 @@ ICEDEM_HD ICEDEM_INLINE void element_contacts(const ElementView<T>& e, const typ
   const auto& pm = materials(e.material[i], e.material[j]);
   const shapes::Body<T, typename Shape::Geometry> bi{xi, e.q[i], geometry[i], e.mass[i]},
       bj{xj, e.q[j], geometry[j], e.mass[j]};
-  shapes::pair_contacts_of<Shape>(
+  const shapes::PairStatus<T> st = shapes::pair_contacts_of<Shape>(
       table, bi, bj, [&](unsigned key, const contact::ContactGeometry<T>& g, const math::Vec3<T>& point) {
         if (n == K || !(g.overlap > T(0))) return;
         typename Law::History h{};
@@ -152,6 +154,7 @@ ICEDEM_HD ICEDEM_INLINE void element_contacts(const ElementView<T>& e, const typ
   out.force[p] = force;
   out.torque_i[p] = torque_i;
   out.energy[p] = energy;
+  status[p] = st;
 }
 
 /// Element-element contacts of the pairs that hold no bond: one law evaluation per pair (i < j).
@@ -173,13 +176,14 @@ struct ContactPass {
   Law law;
   const typename Shape::Geometry* geometry = nullptr;  // per element; shapes whose row is not the radius
   shapes::table_view_t<Shape> table{};                 // the shape's table (shapes::TabledShape)
+  shapes::PairStatus<T>* status = nullptr;             // per pair, K > 1 only (the run guard's health)
 
   ICEDEM_HD void operator()(PairIndex p) const {
     if constexpr (K == 1)
       element_contact<Shape>(e, pairs.i[p], pairs.j[p], pairs.history[p], materials, law, dt, out, p);
     else
       element_contacts<Shape>(e, geometry, table, pairs.i[p], pairs.j[p], pairs.history + std::size_t(p) * K, materials,
-                              law, dt, out, p);
+                              law, dt, out, status, p);
   }
 };
 

@@ -458,6 +458,7 @@ class Simulation : public SimulationQueries<P> {
     }
     // ContactPass writes every pair's outputs at every step.
     contacts_.out.resize(np);
+    if constexpr (contacts_per_pair > 1) contacts_.status.resize(np);
 
     rebuild_walls();
     thrust::copy(Backend::policy(), elements_.x.begin(), elements_.x.end(), elements_.x_ref.begin());
@@ -536,7 +537,8 @@ class Simulation : public SimulationQueries<P> {
                                                                 .dt = dt,
                                                                 .law = Law{},
                                                                 .geometry = detail::raw(geometry_),
-                                                                .table = table_view()});
+                                                                .table = table_view(),
+                                                                .status = detail::raw(contacts_.status)});
     if constexpr (BondLaw::enabled) {
       launch(bonds_.size(), detail::BondPass<BondLaw, Shape, Law, T>{.e = ev,
                                                                      .bonds = bonds_.view(),

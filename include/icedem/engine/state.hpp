@@ -14,6 +14,7 @@
 #include "icedem/engine/wall_grid.hpp"
 #include "icedem/engine/walls.hpp"
 #include "icedem/neighbor/pair_list.hpp"
+#include "icedem/shapes/concepts.hpp"
 #include "icedem/water/water.hpp"
 
 namespace icedem::detail {
@@ -103,6 +104,9 @@ struct ContactColumns {
   neighbor::PairRows<Backend> rows, old_rows;
   vec<History> history, old_history;
   PairResults<Backend, T> out;
+  // What a shape of several points per pair found of each pair at the last force pass (cores
+  // intersecting, points beyond K, depth), for the run guard; empty for spheres.
+  vec<shapes::PairStatus<T>> status;
 
   PairIndex size() const { return rows.size(); }
   PairView<History> view() { return {.i = raw(rows.i), .j = raw(rows.j), .history = raw(history)}; }

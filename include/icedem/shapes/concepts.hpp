@@ -4,6 +4,7 @@
 #pragma once
 
 #include <concepts>
+#include <cstdint>
 #include <type_traits>
 #include <vector>
 
@@ -30,6 +31,21 @@ struct Body {
   math::Quat<T> q;
   Geometry geometry;
   T mass;
+};
+
+/// What the narrow phase of one pair found beside its points, for the run guard (Health,
+/// engine/results.hpp): written per pair and step by a shape of several points per pair
+/// (engine/passes.hpp element_contacts), reduced at the guard's checks. A shape whose
+/// pair_contacts returns nothing reports the default: nothing seen.
+template <class T>
+struct PairStatus {
+  /// The deepest emitted point's overlap over the smaller dilation radius, (ra + rb - d) /
+  /// min(ra, rb) with d the cores' distance at that point (m) and ra, rb the radii (m);
+  /// dimensionless, 0 when apart. At 1 one core's surface reaches the other's dilated surface
+  /// (equal radii), at (ra + rb) / min(ra, rb) the cores touch.
+  T depth = T(0);
+  std::uint32_t dropped = 0;       ///< touching feature pairs beyond the K kept (the shallowest), not emitted
+  std::uint32_t intersecting = 0;  ///< 1: the cores intersect, no point was emitted (the contact is lost)
 };
 
 /// The table view of a shape without a table (a sphere, the test rounded box): nothing.
@@ -78,8 +94,9 @@ using table_view_t = typename TableViewOf<S>::type;
 /// OrientedIntegrator), and gives the mass properties and the bounding radius of a geometry row.
 /// The narrow phase: `pair_contact(xi, ri, mi, xj, rj, mj)` for one point per pair, or
 /// `pair_contacts(Body, Body, emit)` calling emit(key, ContactGeometry, point) for each
-/// touching point, in a fixed order (engine/passes.hpp). An oriented shape also gives its wall
-/// spheres (`wall_contact_spheres`, below) and its water: `wetted_faces(Body, level, emit)`
+/// touching point, in a fixed order (engine/passes.hpp), and returning void or the pair's
+/// PairStatus (for the run guard: cores intersecting, points beyond K). An oriented shape also
+/// gives its wall spheres (`wall_contact_spheres`, below) and its water: `wetted_faces(Body, level, emit)`
 /// calling emit(area, outward normal, centroid) for each face of its buoyant hull below the
 /// surface, and `buoyancy_scale(row)`, its volume over the hull's (water/water.hpp PanelWater).
 /// A TabledShape takes its table view first in each of these (`bounding_radius(view, row)`,
@@ -119,13 +136,27 @@ MassProperties<typename S::scalar, S::oriented> mass_properties_of(const table_v
   else
     return S::mass_properties(g, rho);
 }
-/// The contact points of a pair of bodies (Shape::pair_contacts).
+/// The contact points of a pair of bodies (Shape::pair_contacts) and the pair's PairStatus: the
+/// shape's where its pair_contacts returns one, else the default.
 template <class S, class BodyA, class Emit>
-ICEDEM_HD void pair_contacts_of(const table_view_t<S>& t, const BodyA& a, const BodyA& b, Emit&& emit) {
-  if constexpr (TabledShape<S>)
-    S::pair_contacts(t, a, b, emit);
-  else
-    S::pair_contacts(a, b, emit);
+ICEDEM_HD PairStatus<typename S::scalar> pair_contacts_of(const table_view_t<S>& t, const BodyA& a, const BodyA& b,
+                                                          Emit&& emit) {
+  using Status = PairStatus<typename S::scalar>;
+  if constexpr (TabledShape<S>) {
+    if constexpr (std::is_same_v<decltype(S::pair_contacts(t, a, b, emit)), Status>) {
+      return S::pair_contacts(t, a, b, emit);
+    } else {
+      S::pair_contacts(t, a, b, emit);
+      return Status{};
+    }
+  } else {
+    if constexpr (std::is_same_v<decltype(S::pair_contacts(a, b, emit)), Status>) {
+      return S::pair_contacts(a, b, emit);
+    } else {
+      S::pair_contacts(a, b, emit);
+      return Status{};
+    }
+  }
 }
 /// The wall spheres of a body (Shape::wall_contact_spheres).
 template <class S, class BodyT, class Emit>

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -248,13 +249,21 @@ struct DilatedPolyhedron {
 
   /// Contact points of a with b (polyhedron_contacts: keyed feature pairs, ascending keys, the
   /// K deepest kept), each with its unit normal from a toward b. Cores that intersect emit
-  /// nothing: a deep overlap, beyond r_a + r_b, that no step of a stable run reaches.
+  /// nothing: a deep overlap, beyond r_a + r_b, that no step of a stable run reaches. Returns
+  /// what the run guard watches (PairStatus): the cores intersecting, the points dropped beyond
+  /// K, and the deepest kept point's overlap over the smaller dilation radius (dimensionless).
   template <class Emit>
-  ICEDEM_HD static void pair_contacts(const TableView& t, const Body<T, Geometry>& a, const Body<T, Geometry>& b,
-                                      Emit&& emit) {
+  ICEDEM_HD static PairStatus<T> pair_contacts(const TableView& t, const Body<T, Geometry>& a,
+                                               const Body<T, Geometry>& b, Emit&& emit) {
     const T m_eff = a.mass * b.mass / (a.mass + b.mass);
-    polyhedron_contacts<K>(t.core(a.geometry.core), Pose<T>{a.x, a.q}, t.radius[a.geometry.core],
-                           t.core(b.geometry.core), Pose<T>{b.x, b.q}, t.radius[b.geometry.core], m_eff, emit);
+    const T ra = t.radius[a.geometry.core], rb = t.radius[b.geometry.core];
+    const PolyhedronContactStatus<T> s = polyhedron_contacts<K>(
+        t.core(a.geometry.core), Pose<T>{a.x, a.q}, ra, t.core(b.geometry.core), Pose<T>{b.x, b.q}, rb, m_eff, emit);
+    PairStatus<T> out;
+    out.depth = s.max_overlap / (ra < rb ? ra : rb);
+    out.dropped = static_cast<std::uint32_t>(s.dropped);
+    out.intersecting = s.intersecting ? 1u : 0u;
+    return out;
   }
 
   /// The core's vertices dilated by r (centre m, radius m), keyed by vertex: a prism floe on a

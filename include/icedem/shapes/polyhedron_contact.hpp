@@ -89,6 +89,7 @@ struct PolyhedronContactStatus {
   int dropped = 0;            ///< Touching feature pairs beyond K, the shallowest, not emitted.
   bool intersecting = false;  ///< The cores intersect (or touch within round-off): nothing is emitted.
   T distance = T(0);          ///< Distance between the cores, m (0 when intersecting).
+  T max_overlap = T(0);       ///< Overlap ra + rb - d of the deepest emitted point, m (0 when none).
 };
 
 /// Relative tolerance of the Voronoi-region tests (a cosine, or a length over the feature's size): features on
@@ -263,10 +264,11 @@ ICEDEM_HD bool separates(const PosedCore<T>& a, const PosedCore<T>& b, const Pol
 /// 81, 061303 (2010), here with the Voronoi tests that keep each closest feature pair once.
 ///
 /// Over K touching pairs, the K deepest are kept (ties to the smaller key), still in key order, and the rest
-/// counted in dropped. Intersecting cores have no feature distance: the smallest candidate is kept only if the
-/// plane through it separates the cores (detail::separates); otherwise nothing is emitted and intersecting is
-/// set. Swapping a and b swaps the keys (polyhedron_swapped_key), negates every normal and leaves the points
-/// and overlaps, bit for bit (the arithmetic of each pair is the same either way).
+/// counted in dropped; max_overlap is the deepest kept one's overlap. Intersecting cores have no feature
+/// distance: the smallest candidate is kept only if the plane through it separates the cores
+/// (detail::separates); otherwise nothing is emitted and intersecting is set. Swapping a and b swaps the keys
+/// (polyhedron_swapped_key), negates every normal and leaves the points and overlaps, bit for bit (the
+/// arithmetic of each pair is the same either way).
 ///
 /// Cost O(Va Fb + Vb Fa + Ea Eb + Va Eb + Vb Ea + Va Vb) feature tests, each rotating its body-frame data by
 /// the pose: pass world-frame views with identity poses to rotate the vertices once a step instead.
@@ -377,6 +379,7 @@ ICEDEM_HD PolyhedronContactStatus<T> polyhedron_contacts(const CoreView<T>& a, c
     for (int k = 0; k < keep.count; ++k) {
       const detail::PolyPoint<T>& p = keep.kept[k];
       emit(p.key, contact::ContactGeometry<T>{p.normal, p.overlap, radius, m_eff}, p.point);
+      if (p.overlap > status.max_overlap) status.max_overlap = p.overlap;
     }
   }
   return status;
