@@ -201,8 +201,10 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
   }
 
   /// The state's health now (Health: non-finite elements, the fastest, the live box, the
-  /// deepest sphere overlap over the contact pairs and the bonds): deterministic reductions,
-  /// for the run guards (probes/guard.hpp) at their sample times.
+  /// deepest overlap over the contact pairs and the bonds; for a shape of several points per
+  /// pair the depth, intersecting cores and dropped points its contact pass recorded at the
+  /// last step): deterministic reductions, for the run guards (probes/guard.hpp) at their
+  /// sample times.
   Health<T> health() const {
     require_initialized();
     const Health<T> none = Health<T>::none();
@@ -223,6 +225,14 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
                         detail::PairOverlap<T>{detail::raw(bonds_.i), detail::raw(bonds_.j), detail::raw(elements_.x),
                                                detail::raw(elements_.radius), detail::raw(elements_.flags)},
                         static_cast<Index>(bonds_.i.size()), none, combine, health_scratch_));
+    } else if constexpr (contacts_per_pair > 1) {
+      // The pass's record of each pair (shapes::PairStatus), not a new narrow phase: the same
+      // numbers the step's forces came from, reduced in the pairs' order.
+      h = detail::CombineHealth<T>{}(
+          h, detail::deterministic_reduce<Backend>(
+                 detail::PairStatusHealth<T>{detail::raw(contacts_.rows.i), detail::raw(contacts_.rows.j),
+                                             detail::raw(contacts_.status), detail::raw(elements_.flags)},
+                 contacts_.rows.size(), none, detail::CombineHealth<T>{}, health_scratch_));
     }
     return h;
   }
@@ -256,6 +266,7 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
     add(contacts_.out.force);
     add(contacts_.out.torque_i);
     add(contacts_.out.energy);
+    add(contacts_.status);
     add(bonds_.i);
     add(bonds_.j);
     add(bonds_.offset);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The functors of the reductions a simulation reports through (engine/reduce.hpp): the
-// elements' bounding box, energies, wall loads, counts of live elements and broken bonds.
+// elements' bounding box, energies, health, wall loads, counts of live elements and broken bonds.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +11,7 @@
 #include "icedem/engine/results.hpp"
 #include "icedem/math/quat.hpp"
 #include "icedem/math/vec3.hpp"
+#include "icedem/shapes/concepts.hpp"
 
 namespace icedem {
 
@@ -113,8 +114,39 @@ struct PairOverlap {
     return h;
   }
 };
+/// One pair's share of Health from what the contact pass found of it (a shape of several
+/// points per pair, shapes::PairStatus): its depth, its cores intersecting, its points dropped.
+template <class T>
+struct PairStatusHealth {
+  const Index* i;
+  const Index* j;
+  const shapes::PairStatus<T>* status;
+  const unsigned char* flags;
+  ICEDEM_HD Health<T> operator()(Index p) const {
+    Health<T> h = Health<T>::none();
+    const Index a = i[p], b = j[p];
+    if ((flags[a] | flags[b]) & retired) return h;
+    const shapes::PairStatus<T> s = status[p];
+    if (s.depth > T(0)) {
+      h.max_overlap = s.depth;
+      h.overlap_i = a;
+      h.overlap_j = b;
+    }
+    if (s.intersecting) {
+      h.intersecting = 1;
+      h.intersecting_i = a;
+      h.intersecting_j = b;
+    }
+    if (s.dropped > 0) {
+      h.pairs_over_k = 1;
+      h.dropped_points = s.dropped;
+    }
+    return h;
+  }
+};
 /// Combines two shares of Health deterministically: counts add, the lowest bad index, the
-/// fastest and the deepest (ties to the lower index), the union of the boxes.
+/// fastest and the deepest (ties to the lower index), the first intersecting pair by (i, j),
+/// the union of the boxes.
 template <class T>
 struct CombineHealth {
   ICEDEM_HD Health<T> operator()(const Health<T>& a, const Health<T>& b) const {
@@ -131,6 +163,13 @@ struct CombineHealth {
     h.max_overlap = oa ? a.max_overlap : b.max_overlap;
     h.overlap_i = oa ? a.overlap_i : b.overlap_i;
     h.overlap_j = oa ? a.overlap_j : b.overlap_j;
+    h.intersecting = a.intersecting + b.intersecting;
+    const bool ia = a.intersecting_i < b.intersecting_i ||
+                    (a.intersecting_i == b.intersecting_i && a.intersecting_j < b.intersecting_j);
+    h.intersecting_i = ia ? a.intersecting_i : b.intersecting_i;
+    h.intersecting_j = ia ? a.intersecting_j : b.intersecting_j;
+    h.pairs_over_k = a.pairs_over_k + b.pairs_over_k;
+    h.dropped_points = a.dropped_points + b.dropped_points;
     return h;
   }
 };

@@ -46,7 +46,9 @@ struct Energies {
 
 /// The state's health at one step, for the run guards (probes/guard.hpp): live elements whose
 /// position, velocity or spin is not a number; the fastest; the box of the live elements; the
-/// deepest overlap of two touching or bonded elements over the smaller radius (spheres).
+/// deepest overlap of two touching or bonded elements; and, for a shape of several points per
+/// pair (shapes::PairStatus, written by the step's contact pass), the pairs whose cores
+/// intersect and the contact points dropped beyond the K a pair keeps. Wall contacts are not in it.
 template <class T>
 struct Health {
   Index nonfinite = 0;               ///< live elements with a NaN or inf in x, v or w
@@ -54,8 +56,16 @@ struct Health {
   T max_speed = 0;                   ///< m/s
   Index fastest = no_index;
   math::Vec3<T> lo{}, hi{};  ///< box of the live elements' centres, m (lo > hi: none)
-  T max_overlap = 0;         ///< (ri + rj - d) / min(ri, rj) of the deepest pair, -
+  /// Deepest overlap of a pair over the smaller radius, dimensionless: spheres (ri + rj - d) /
+  /// min(ri, rj), d the centres' distance (m), ri, rj the radii (m); dilated polyhedra the
+  /// deepest kept point's (ra + rb - d) / min(ra, rb), d the cores' distance there (m), ra, rb
+  /// the dilation radii (m) (shapes::PairStatus::depth).
+  T max_overlap = 0;
   Index overlap_i = no_index, overlap_j = no_index;
+  Index intersecting = 0;  ///< pairs whose cores intersect: no point, the contact lost (polyhedra)
+  Index intersecting_i = no_index, intersecting_j = no_index;  ///< the first of them by (i, j)
+  Index pairs_over_k = 0;            ///< pairs with more touching feature pairs than the K kept
+  std::uint64_t dropped_points = 0;  ///< the points those pairs dropped (the shallowest), summed
 
   /// Nothing seen yet: the identity of the reduction (an empty box).
   ICEDEM_HD static Health none() {
