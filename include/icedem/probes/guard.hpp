@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The run guard: a probe that stops a run going wrong (non-finite state, energy blowing up,
-// elements leaving the domain, deep overlaps) with a message naming the element, the step and
-// the likely cause, before the records and the checkpoint of that step are written.
+// elements leaving the domain, deep overlaps, polyhedra whose cores intersect) with a message
+// naming the element, the step and the likely cause, before the records and the checkpoint of
+// that step are written; and keeps a record of what it saw without stopping (points dropped).
 #pragma once
 
 #include <algorithm>
@@ -25,7 +26,10 @@ struct GuardLimits {
   /// first check and `reference_energy` (a scenario's natural scale: its drive's 1/2 M v^2), -.
   double energy_factor = 1e3;
   double reference_energy = 0;  ///< J
-  /// Deepest overlap of two spheres over the smaller radius, -. A contact law is meant for a
+  /// Deepest overlap of two spheres over the smaller radius, -; of two dilated polyhedra the
+  /// deepest point's over the smaller dilation radius (Health::max_overlap: at 1 one's core
+  /// surface reaches the other's dilated surface, at 2 for equal radii the cores meet and the
+  /// contact is lost, which trips the guard on its own). A contact law is meant for a
   /// few per cent; at 1 the smaller sphere's centre reaches the other's surface and no law
   /// holds. The one case seen above half a radius (0.51, the ship's CI smoke case in 0.13 m ice
   /// at 1 m/s) was a vice of the set-up, a free strip 0.66 r wide between the hull and the held
@@ -35,11 +39,39 @@ struct GuardLimits {
   double lo[3] = {1, 1, 1}, hi[3] = {0, 0, 0};
 };
 
+/// What a Guard saw at its checks without stopping: contact points dropped beyond the K a pair
+/// of a shape of several points keeps (the shallowest: each a contact force not felt, a sign
+/// that K is small for the contacts the floes make, not of an unstable run). Counted at the
+/// checks only, each of one step (Health::dropped_points), not summed over every step.
+struct GuardRecord {
+  std::uint64_t checks = 0;              ///< checks made
+  int points_per_pair = 1;               ///< K of the simulation's shape
+  std::uint64_t checks_with_drops = 0;   ///< checks at which some pair had more than K points
+  std::uint64_t dropped_points = 0;      ///< points dropped, summed over the checks
+  std::uint64_t most_dropped = 0;        ///< the most at one check
+  std::uint64_t most_dropped_pairs = 0;  ///< the pairs over K at that check
+  std::uint64_t most_dropped_step = 0;   ///< its step
+
+  /// One line for a run's summary: how many checks found points dropped, and the most.
+  std::string summary() const {
+    std::ostringstream m;
+    m << "run guard: " << checks << " checks; contact points beyond K = " << points_per_pair << " per pair dropped";
+    if (checks_with_drops == 0) {
+      m << " at none";
+    } else {
+      m << " at " << checks_with_drops << " (" << dropped_points << " points in all, at most " << most_dropped << " in "
+        << most_dropped_pairs << " pair(s) at step " << most_dropped_step << ")";
+    }
+    return m.str();
+  }
+};
+
 /// Checks sim.health() and sim.energies() every `seconds` of simulated time; on a breach
-/// throws GuardTrip. Put it first among a run's probes: a trip then comes before the records
-/// and the checkpoint of its step, so the last checkpoint on disk and the records written are
-/// those of a good state. Cost: one reduction over the elements and one over the pairs and
-/// bonds per check, at the records' interval.
+/// throws GuardTrip. Points dropped beyond K do not stop the run: record() counts them. Put it
+/// first among a run's probes: a trip then comes before the records and the checkpoint of its
+/// step, so the last checkpoint on disk and the records written are those of a good state.
+/// Cost: one reduction over the elements and one over the pairs and bonds per check, at the
+/// records' interval.
 struct Guard {
   double seconds;
   GuardLimits limits;
@@ -47,6 +79,8 @@ struct Guard {
   explicit Guard(double check_every, const GuardLimits& l = {}) : seconds(check_every), limits(l) {}
 
   double every() const { return seconds; }
+  /// What the checks so far saw without stopping (GuardRecord::summary for a summary line).
+  const GuardRecord& record() const { return record_; }
 
   template <class Sim>
   void start(Sim& sim, const RunClock& c) {
@@ -59,10 +93,22 @@ struct Guard {
 
  private:
   double reference_ = -1;
+  GuardRecord record_;
 
   template <class Sim>
   void check(Sim& sim, std::uint64_t step) {
     const auto h = sim.health();
+    ++record_.checks;
+    record_.points_per_pair = Sim::contacts_per_pair;
+    if (h.dropped_points > 0) {
+      ++record_.checks_with_drops;
+      record_.dropped_points += h.dropped_points;
+      if (h.dropped_points > record_.most_dropped) {
+        record_.most_dropped = h.dropped_points;
+        record_.most_dropped_pairs = h.pairs_over_k;
+        record_.most_dropped_step = step;
+      }
+    }
     auto trip = [&](const std::string& what, const std::string& cause) {
       std::ostringstream m;
       m << "run guard at step " << step << " (t = " << double(sim.time()) << " s): " << what
@@ -77,10 +123,23 @@ struct Guard {
       trip(std::to_string(h.nonfinite) + " element(s) with a non-finite position, velocity or spin, the first " +
                std::to_string(h.first_nonfinite),
            step_cause);
+    if (h.intersecting > 0) {
+      // No contact point, so no force, between the two: they pass through each other. Before
+      // the deep-overlap test, which cannot see a pair that emits nothing.
+      std::ostringstream m;
+      m << h.intersecting << " pair(s) of elements whose convex cores intersect, the first " << h.intersecting_i
+        << " and " << h.intersecting_j
+        << ": the dilation shell (r_a + r_b) no longer separates them and their contact is lost";
+      trip(m.str(),
+           "a contact that sank by more than r_a + r_b: a time step too large for the contact stiffness (lower "
+           "dt_safety or dt) or a contact stiffness too low for the loads (raise the material's linear_stiffness; "
+           "broken ice: contact_stiffness)");
+    }
     if (h.max_overlap > limits.max_overlap) {
       std::ostringstream m;
       m << "elements " << h.overlap_i << " and " << h.overlap_j << " overlap by " << h.max_overlap
-        << " of the smaller radius (allowed " << limits.max_overlap << ")";
+        << (Sim::Shape::oriented ? " of the smaller dilation radius" : " of the smaller radius") << " (allowed "
+        << limits.max_overlap << ")";
       trip(m.str(), step_cause);
     }
     for (int k = 0; k < 3; ++k) {
