@@ -236,6 +236,26 @@ ICEDEM_HD bool separates(const PosedCore<T>& a, const PosedCore<T>& b, const Pol
   return true;
 }
 
+/// Whether the unit direction n is a separating axis of the cores: every vertex of b lies farther along n than
+/// every vertex of a (the separating-axis theorem for convex polytopes: disjoint exactly when some axis separates
+/// them). The fallback of `separates`, whose tolerance of 1e-9 of a vertex's distance is below the round-off of
+/// bodies integrated side by side: two level prism floes 4.4 cm apart with coplanar faces and quaternions 1e-10
+/// off level failed it by 1e-10 m over their 0.04 m height (the broken-ice CI case of tests/physics/
+/// test_broken_ice.cpp, its first step) and were taken for intersecting, their contact lost.
+template <class T>
+ICEDEM_HD bool separating_axis(const PosedCore<T>& a, const PosedCore<T>& b, const math::Vec3<T>& n) {
+  T hi_a = math::dot(n, a.vertex(0)), lo_b = math::dot(n, b.vertex(0));
+  for (Index i = 1; i < a.core.n_vertices; ++i) {
+    const T s = math::dot(n, a.vertex(i));
+    if (s > hi_a) hi_a = s;
+  }
+  for (Index i = 1; i < b.core.n_vertices; ++i) {
+    const T s = math::dot(n, b.vertex(i));
+    if (s < lo_b) lo_b = s;
+  }
+  return lo_b > hi_a;
+}
+
 }  // namespace detail
 
 /// Contact points of two dilated convex polyhedra: cores a and b (body frames placed by pa and pb) dilated by
@@ -266,9 +286,10 @@ ICEDEM_HD bool separates(const PosedCore<T>& a, const PosedCore<T>& b, const Pol
 /// Over K touching pairs, the K deepest are kept (ties to the smaller key), still in key order, and the rest
 /// counted in dropped; max_overlap is the deepest kept one's overlap. Intersecting cores have no feature
 /// distance: the smallest candidate is kept only if the plane through it separates the cores
-/// (detail::separates); otherwise nothing is emitted and intersecting is set. Swapping a and b swaps the keys
-/// (polyhedron_swapped_key), negates every normal and leaves the points and overlaps, bit for bit (the
-/// arithmetic of each pair is the same either way).
+/// (detail::separates), or, within the round-off that test does not allow for, its normal is a separating axis
+/// (detail::separating_axis: distance then within that round-off of the cores'); otherwise nothing is emitted
+/// and intersecting is set. Swapping a and b swaps the keys (polyhedron_swapped_key), negates every normal and
+/// leaves the points and overlaps, bit for bit (the arithmetic of each pair is the same either way).
 ///
 /// Cost O(Va Fb + Vb Fa + Ea Eb + Va Eb + Vb Ea + Va Vb) feature tests, each rotating its body-frame data by
 /// the pose: pass world-frame views with identity poses to rotate the vertices once a step instead.
@@ -367,7 +388,7 @@ ICEDEM_HD PolyhedronContactStatus<T> polyhedron_contacts(const CoreView<T>& a, c
     }
   }
   PolyhedronContactStatus<T> status;
-  if (!any || !detail::separates(ca, cb, best)) {
+  if (!any || !(detail::separates(ca, cb, best) || detail::separating_axis(ca, cb, best.normal))) {
     status.intersecting = true;
     return status;
   }
