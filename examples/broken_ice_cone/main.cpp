@@ -18,14 +18,15 @@ using Config = Policies<shapes::DilatedPolyhedron<double>, contact::LinearSpring
                         integrators::RigidBodyVerlet, examples::Backend>;
 using Scenario = scenarios::BrokenIceCone;
 
-/// The load statistics; returns 0 for a physical run (the floes met the cone and pushed it in +x).
+/// The load statistics and the guard's count of contact points dropped beyond K; returns 0 for
+/// a physical run (the floes met the cone and pushed it in +x).
 static int print_summary(std::ostream& os, const Scenario::Summary& s) {
   char b[512];
   std::snprintf(b, sizeof b,
                 "%zu floes; first contact at t = %.4g s; after it (%zu samples): Fx mean %.4g N, max %.4g N; "
                 "Fz mean %.4g N, max %.4g N; wall time %.1f s\n",
                 s.floes, s.first_contact, s.samples, s.mean_fx, s.max_fx, s.mean_fz, s.max_fz, s.wall_s);
-  os << b;
+  os << b << s.guard.summary() << '\n';
   return s.first_contact >= 0 && s.mean_fx > 0 ? 0 : 1;
 }
 

@@ -283,6 +283,8 @@ TEST_CASE(
   REQUIRE(rows.size() > 10);
   CAPTURE(s.first_contact);
   CAPTURE(s.mean_fx);
+  CAPTURE(s.guard.summary());
+  CHECK(s.guard.checks > rows.size());  // the guard's check at the start, then one per record
   CHECK(t_touch >= Scenario::earliest_contact(p));
   CHECK(s.first_contact >= t_touch);
   // A bounce (pi sqrt(m / kn) = 7 ms for a 0.5 kg floe) may fall between two samples 10 ms

@@ -55,12 +55,13 @@ struct GuardRecord {
   /// One line for a run's summary: how many checks found points dropped, and the most.
   std::string summary() const {
     std::ostringstream m;
-    m << "run guard: " << checks << " checks; contact points beyond K = " << points_per_pair << " per pair dropped";
+    m << "run guard: " << checks << " checks; ";
     if (checks_with_drops == 0) {
-      m << " at none";
+      m << "no contact point dropped beyond K = " << points_per_pair << " per pair";
     } else {
-      m << " at " << checks_with_drops << " (" << dropped_points << " points in all, at most " << most_dropped << " in "
-        << most_dropped_pairs << " pair(s) at step " << most_dropped_step << ")";
+      m << "contact points dropped beyond K = " << points_per_pair << " per pair at " << checks_with_drops
+        << " of them (" << dropped_points << " in all, at most " << most_dropped << " in " << most_dropped_pairs
+        << " pair(s) at step " << most_dropped_step << ")";
     }
     return m.str();
   }

@@ -334,6 +334,7 @@ struct BrokenIceCone {
     double mean_fz = 0, max_fz = 0;  ///< N, from first contact on (upward positive on the cone)
     std::size_t samples = 0;         ///< samples from first contact on
     double wall_s = 0;               ///< wall time of the steps, s
+    probes::GuardRecord guard;       ///< what the run guard saw without stopping (points dropped beyond K)
   };
 
   /// Runs to t_end writing loads.csv (t, Fx, Fy, Fz of the cone, N) and params.cfg into
@@ -371,6 +372,7 @@ struct BrokenIceCone {
     const RunOutcome r = run_until(sim, p.t_end, guard, load_probe, progress);
     loads.flush();
     out.wall_s = r.wall_s;
+    out.guard = guard.record();
     if (out.samples > 0) {
       out.mean_fx = sum_fx / double(out.samples);
       out.mean_fz = sum_fz / double(out.samples);
