@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // A ship at constant speed through level ice (source paper sec. 3.1, Figs. 11-12): the hull a
-// wall with prescribed motion, the ice a floating sheet of bonded spheres at rest in still water
-// with its sides held; the resistance history against Lindqvist (1989) and Riska et al. (1997).
+// wall with prescribed motion (scenarios/ship.hpp, shared with the ship in broken ice), the ice
+// a floating sheet of bonded spheres at rest in still water with its sides held; the resistance
+// history against Lindqvist (1989) and Riska et al. (1997).
 #pragma once
 
 #include <algorithm>
@@ -32,6 +33,7 @@
 #include "icedem/probes/progress.hpp"
 #include "icedem/scenarios/level_ice.hpp"
 #include "icedem/scenarios/run_params.hpp"
+#include "icedem/scenarios/ship.hpp"
 #include "icedem/shapes/triangle.hpp"
 
 namespace icedem::scenarios {
@@ -44,48 +46,8 @@ namespace icedem::scenarios {
 /// over ramp_time; at t = 0 its foremost point within the ice's thickness lies `gap` before the
 /// ice edge. The resistance is the ice's force on the hull against the course, -Fx.
 struct ShipLevelIce {
-  /// The hull: generated from its main dimensions (geometry::ship_hull), or read from `stl` (a
-  /// closed, outward mesh in the same axes), whose main dimensions are then those given here
-  /// for the design formulas.
-  struct Hull {
-    geometry::HullParams form = model_form();
-    std::string stl;
-
-    /// The CPU default: a small icebreaker-like model hull (assumed, not a ship's lines),
-    /// 2.4 m x 0.45 m x 0.2 m draft, with the Xue Long-like angles of REFERENCE.md (30 deg
-    /// stem and entrance, wall sides) and a bow 0.45 m long, sized for the default sheet of
-    /// model ice (h = 0.15 m) on 2 CPU cores.
-    static geometry::HullParams model_form() {
-      geometry::HullParams h;
-      h.length = 2.4;
-      h.beam = 0.45;
-      h.draft = 0.2;
-      h.depth = 0.35;
-      h.bow_length = 0.45;
-      h.parallel_length = 1.2;
-      h.bow_segments = 12;
-      return h;
-    }
-
-    template <class V>
-    void describe(V& v) {
-      v("length", form.length, "m", io::above(0.0), "waterline length, transom to stem");
-      v("beam", form.beam, "m", io::above(0.0), "breadth at the waterline");
-      v("draft", form.draft, "m", io::above(0.0), "keel below the waterline");
-      v("depth", form.depth, "m", io::above(0.0), "keel to deck (above draft)");
-      // Below 90 deg: Lindqvist's and Riska's formulas divide by tan of both.
-      v("stem_angle", form.stem_angle, "deg", io::above(0.0).below(90.0), "stem line from the horizontal");
-      v("entrance_angle", form.entrance_angle, "deg", io::above(0.0).below(90.0),
-        "waterline angle at the stem from the centreline");
-      v("flare_angle", form.flare_angle, "deg", io::above(0.0).upto(90.0),
-        "side slope from the horizontal (90 = wall-sided)");
-      v("bow_length", form.bow_length, "m", io::at_least(0.0), "stem to shoulder along the waterline");
-      v("parallel_length", form.parallel_length, "m", io::at_least(0.0), "parallel midbody length");
-      v("transom_fraction", form.transom_fraction, "-", io::above(0.0).upto(1.0), "transom breadth / breadth");
-      v("bow_segments", form.bow_segments, "-", io::at_least(3).upto(1000), "stations along the bow");
-      v("stl", stl, "", "hull mesh file (ASCII or binary STL, closed and outward) instead of the generated hull");
-    }
-  };
+  /// The hull (ship::Hull).
+  using Hull = ship::Hull;
 
   /// Every parameter with default, unit and range (io/params.hpp). The defaults are sized for
   /// a run of a few minutes on 2 CPU cores: the model ice of the cone's main job, a 1 m x 1 m
@@ -135,76 +97,23 @@ struct ShipLevelIce {
   static double ice_draft(const Params& p) { return p.ice_density / p.water_density * p.thickness; }
   static double hold_band(const Params& p) { return p.hold_width > 0 ? p.hold_width : 4 * p.radius; }
 
-  /// The hull mesh in its own axes (x forward, origin midship on the waterline): generated, or
-  /// read from hull.stl and refused unless closed and outward.
-  static geometry::TriangleMesh hull_mesh(const Params& p) {
-    if (p.hull.stl.empty()) {
-      try {
-        return geometry::ship_hull(p.hull.form);
-      } catch (const std::invalid_argument& e) {
-        // check_hull_params names "HullParams.<field>": here the key is hull.<field>.
-        std::string m = e.what();
-        for (std::size_t at; (at = m.find("HullParams.")) != std::string::npos;) m.replace(at, 11, "hull.");
-        throw io::ParameterError(m);
-      }
-    }
-    auto mesh = geometry::read_stl(p.hull.stl);
-    geometry::require_closed(mesh, "hull.stl = " + p.hull.stl);
-    if (!(geometry::signed_volume(mesh) > 0))
-      throw io::ParameterError("hull.stl = " + p.hull.stl +
-                               " is oriented inward (signed volume <= 0); allowed: a closed mesh with outward normals");
-    mesh.name = "hull";
-    return mesh;
-  }
+  /// The hull mesh in its own axes (ship::hull_mesh).
+  static geometry::TriangleMesh hull_mesh(const Params& p) { return ship::hull_mesh(p.hull); }
 
-  /// The largest x of the mesh between heights z0 <= z1 (each edge clipped to the slab): the
-  /// hull's foremost point there, m. -inf when no part of the mesh lies in the slab.
+  /// The hull's foremost x between heights z0 <= z1, m (ship::foremost_x).
   static double foremost_x(const geometry::TriangleMesh& mesh, double z0, double z1) {
-    double best = -std::numeric_limits<double>::infinity();
-    for (const auto& tri : mesh.triangles)
-      for (int e = 0; e < 3; ++e) {
-        auto a = mesh.vertices[tri[e]], b = mesh.vertices[tri[(e + 1) % 3]];
-        if (a.z > b.z) std::swap(a, b);
-        if (b.z < z0 || a.z > z1) continue;
-        auto at = [&](double z) {
-          return b.z == a.z ? std::max(a.x, b.x) : a.x + (b.x - a.x) * (z - a.z) / (b.z - a.z);
-        };
-        best = std::max({best, at(std::max(a.z, z0)), at(std::min(b.z, z1))});
-      }
-    return best;
+    return ship::foremost_x(mesh, z0, z1);
   }
 
-  /// Where the hull lies relative to the ice at t = 0, and the travels that bound the steady
-  /// window, m.
-  struct Layout {
-    double midship = 0;      ///< world x of the hull's origin at t = 0
-    double bow_in_ice = 0;   ///< the hull's foremost x in the ice's thickness minus its shoulder x (hull axes)
-    double steady_from = 0;  ///< travel at which the whole bow is in the ice (the shoulder at the edge)
-    double steady_to = 0;    ///< travel at which the foremost point reaches the far edge
-    double exit_end = 0;     ///< travel of the default end: steady_to + 0.3 bow lengths
-  };
+  /// Where the hull lies against the ice at t = 0 and the steady window's travels (ship::layout).
+  using Layout = ship::Layout;
   static Layout layout(const Params& p, const geometry::TriangleMesh& hull) {
-    const double bottom = -ice_draft(p), top = p.thickness - ice_draft(p);
-    const double fore = foremost_x(hull, bottom, top);
-    const double shoulder = foremost_x(hull, 0, 0) - p.hull.form.bow_length;
-    Layout l;
-    l.midship = -p.gap - fore;
-    l.bow_in_ice = fore - shoulder;
-    l.steady_from = p.gap + l.bow_in_ice;
-    l.steady_to = p.gap + p.field_length;
-    l.exit_end = l.steady_to + 0.3 * p.hull.form.bow_length;
-    return l;
+    return ship::layout(p.hull, hull, -ice_draft(p), p.thickness - ice_draft(p), p.gap, p.field_length);
   }
 
-  /// Travel of the hull by time t (the ramp from rest), m, and the time it reaches travel d, s.
-  static double travel(const Params& p, double t) {
-    WallMotion<double> m{.velocity = {p.speed, 0, 0}, .ramp_time = p.ramp_time};
-    return p.speed * m.travel_time(t);
-  }
-  static double time_of_travel(const Params& p, double d) {
-    const double ramp_travel = 0.5 * p.speed * p.ramp_time;
-    return d <= ramp_travel ? std::sqrt(2 * d * p.ramp_time / p.speed) : d / p.speed + 0.5 * p.ramp_time;
-  }
+  /// Travel of the hull by time t, m, and the time it reaches travel d, s (ship::travel).
+  static double travel(const Params& p, double t) { return ship::travel(p.speed, p.ramp_time, t); }
+  static double time_of_travel(const Params& p, double d) { return ship::time_of_travel(p.speed, p.ramp_time, d); }
   /// t_end in use: the parameter, or (0) the time the hull has travelled Layout::exit_end.
   static double end_time(const Params& p, const Layout& l) {
     return p.t_end > 0 ? p.t_end : time_of_travel(p, l.exit_end);
@@ -310,9 +219,7 @@ struct ShipLevelIce {
     }
     level_ice::bond(sim, p, sheet);
     geometry::translate(hull, {l.midship, 0, 0});
-    sim.add_wall(
-        hull, m_steel,
-        WallMotion<T>{.velocity = {T(p.speed), 0, 0}, .pivot = {T(l.midship), 0, 0}, .ramp_time = T(p.ramp_time)});
+    sim.add_wall(hull, m_steel, ship::motion<T>(p.speed, p.ramp_time, l.midship));
     sim.initialize();
     return sim;
   }
@@ -471,10 +378,9 @@ struct ShipLevelIce {
         << " s, " << sim.time_step_limit() << "); steady window from " << l.steady_from << " m to " << l.steady_to
         << " m of travel; t_end = " << t_end << " s\n";
     if (p.resume) log << "resumed at t = " << sim.time() << " s (step " << sim.step_count() << ")\n";
-    auto rows = io::CsvWriter::rewrite(
-        dir / "resistance.csv",
-        {"t", "distance", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "resistance", "broken_bonds", "kinetic_energy"},
-        kept_rows);
+    auto columns = ship::load_columns();
+    columns.insert(columns.end(), {"broken_bonds", "kinetic_energy"});
+    auto rows = io::CsvWriter::rewrite(dir / "resistance.csv", columns, kept_rows);
     auto breaks = io::CsvWriter::rewrite(dir / "breaks.csv", {"t", "x", "y", "z", "mode", "i", "j"}, kept_breaks);
     Records records;
     auto note_row = [&](const std::vector<double>& row) {
@@ -495,22 +401,13 @@ struct ShipLevelIce {
                                    breaks.row(row);
                                    note_break(row);
                                  }};
-    // The ice's force on the hull, N, and its moment about the midship waterline point, N m.
+    // The ice's force on the hull, N, and its moment about the midship waterline point, N m
+    // (ship::load_row), then the broken bonds and the ice's kinetic energy, J.
     probes::Every load_probe{p.sample_every, [&](Sim& s, const RunClock&) {
-                               const auto load = s.wall_load(0);
+                               auto row = ship::load_row(s, p.speed, p.ramp_time);
                                const auto e = s.energies();
-                               const double t = double(s.time());
-                               const std::vector<double> row{t,
-                                                             travel(p, t),
-                                                             double(load.force.x),
-                                                             double(load.force.y),
-                                                             double(load.force.z),
-                                                             double(load.moment.x),
-                                                             double(load.moment.y),
-                                                             double(load.moment.z),
-                                                             -double(load.force.x),
-                                                             double(s.broken_bond_count()),
-                                                             double(e.kinetic_translation + e.kinetic_rotation)};
+                               row.push_back(double(s.broken_bond_count()));
+                               row.push_back(double(e.kinetic_translation + e.kinetic_rotation));
                                rows.row(row);
                                note_row(row);
                              }};
