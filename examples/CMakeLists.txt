@@ -105,3 +105,34 @@ if(ICEDEM_BUILD_TESTS)
   add_test(NAME example_broken_ice_cone_refuses_bad_input COMMAND broken_ice_cone concentration=1.5)
   set_tests_properties(example_broken_ice_cone_refuses_bad_input PROPERTIES WILL_FAIL TRUE)
 endif()
+
+# Ship in broken ice (issue 13): the floes of broken_ice_cone at rest, the hull of ship_level_ice.
+icedem_add_example(ship_broken_ice ship_broken_ice/main.cpp)
+if(ICEDEM_BUILD_TESTS)
+  # Smoke run of CI size: a 1 m hull through 5 floes of 0.2 m; exit code 0 needs a load and a
+  # positive mean resistance over the steady window.
+  add_test(NAME example_ship_broken_ice_smoke
+           COMMAND ship_broken_ice field_length=0.5 field_width=0.4 hull.length=1 hull.beam=0.2 hull.draft=0.1
+                   hull.depth=0.2 hull.bow_length=0.2 hull.parallel_length=0.5 hull.bow_segments=6 gap=0.02
+                   ramp_time=0.05 output_dir=${CMAKE_CURRENT_BINARY_DIR}/smoke_ship_broken)
+  set_tests_properties(example_ship_broken_ice_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  # Refused before any work, naming the key: the 0.45 m beam of the default hull does not fit.
+  add_test(NAME example_ship_broken_ice_refuses_bad_input COMMAND ship_broken_ice field_width=0.3)
+  set_tests_properties(example_ship_broken_ice_refuses_bad_input PROPERTIES PASS_REGULAR_EXPRESSION
+                       "error: field_width = 0.3 m")
+endif()
+icedem_add_example(ship_broken_ice_study ship_broken_ice_study/main.cpp)
+if(ICEDEM_BUILD_TESTS)
+  # Smoke run of CI size: the smoke case above at 2 speeds, each ended at its steady window's
+  # end; every run must meet a positive mean resistance (exit code 0) and the fit is printed.
+  add_test(NAME example_ship_broken_ice_study_smoke
+           COMMAND ship_broken_ice_study speeds=0.5,0.7 ship.field_length=0.5 ship.field_width=0.4 ship.hull.length=1
+                   ship.hull.beam=0.2 ship.hull.draft=0.1 ship.hull.depth=0.2 ship.hull.bow_length=0.2
+                   ship.hull.parallel_length=0.5 ship.hull.bow_segments=6 ship.gap=0.02 ship.ramp_time=0.05
+                   output_dir=${CMAKE_CURRENT_BINARY_DIR}/smoke_ship_broken_study)
+  set_tests_properties(example_ship_broken_ice_study_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive"
+                       PASS_REGULAR_EXPRESSION "mean resistance = .* v\\^")
+  add_test(NAME example_ship_broken_ice_study_refuses_bad_input COMMAND ship_broken_ice_study speeds=0.3,-0.2)
+  set_tests_properties(example_ship_broken_ice_study_refuses_bad_input PROPERTIES PASS_REGULAR_EXPRESSION
+                       "error: parameter speeds = ")
+endif()

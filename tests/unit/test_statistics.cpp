@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Load statistics and linear fit on sequences whose answers are known by hand.
+// Load statistics, linear and power-law fits on sequences whose answers are known by hand.
 #include "support/doctest_config.hpp"
 
 #include <cmath>
@@ -127,6 +127,42 @@ TEST_CASE("linear_fit rejects bad input, naming the parameter") {
   CHECK_THROWS_WITH_AS(an::linear_fit({1.0}, {1.0}), doctest::Contains("x must hold >= 2 points"),
                        std::invalid_argument);
   CHECK_THROWS_WITH_AS(an::linear_fit({2.0, 2.0, 2.0}, {1.0, 2.0, 3.0}), doctest::Contains("x must contain"),
+                       std::invalid_argument);
+}
+
+TEST_CASE("power_law_fit: an exact power law gives its coefficient and exponent") {
+  // Reference: y = 3.7 x^2 on the speeds of a study (0.2 ... 1 m/s) is a straight line of slope
+  // 2 and intercept ln 3.7 in log-log, so the fit returns them to round-off; and y = 0.5 x^-1.5
+  // (a falling law, x over three decades) likewise.
+  std::vector<double> x{0.2, 0.3, 0.45, 0.6, 1.0}, y;
+  for (double v : x) y.push_back(3.7 * v * v);
+  const auto f = an::power_law_fit(x, y);
+  CHECK(f.exponent == doctest::Approx(2.0).epsilon(1e-13).scale(0));
+  CHECK(f.coefficient == doctest::Approx(3.7).epsilon(1e-13).scale(0));
+  CHECK(f.r2 == doctest::Approx(1.0).epsilon(1e-13).scale(0));
+  std::vector<double> u{0.01, 0.1, 1.0, 10.0}, w;
+  for (double v : u) w.push_back(0.5 * std::pow(v, -1.5));
+  const auto g = an::power_law_fit(u, w);
+  CHECK(g.exponent == doctest::Approx(-1.5).epsilon(1e-13).scale(0));
+  CHECK(g.coefficient == doctest::Approx(0.5).epsilon(1e-13).scale(0));
+}
+
+TEST_CASE("power_law_fit: scattered points are fitted in log-log, by hand") {
+  // x = {1, e, e^2}, y = {1, e^2, e^2}: in logs (0, 0), (1, 2), (2, 2), whose least-squares line
+  // has slope Sxy / Sxx = 2 / 2 = 1 and intercept 4/3 - 1 = 1/3, r2 = Sxy^2 / (Sxx Syy) =
+  // 4 / (2 x 8/3) = 0.75.
+  const double e = std::exp(1.0);
+  const auto f = an::power_law_fit({1.0, e, e * e}, {1.0, e * e, e * e});
+  CHECK(f.exponent == doctest::Approx(1.0).epsilon(1e-14));
+  CHECK(f.coefficient == doctest::Approx(std::exp(1.0 / 3.0)).epsilon(1e-14));
+  CHECK(f.r2 == doctest::Approx(0.75).epsilon(1e-14));
+}
+
+TEST_CASE("power_law_fit refuses what has no logarithm, naming the point") {
+  CHECK_THROWS_WITH_AS(an::power_law_fit({1.0, 0.0}, {1.0, 2.0}), doctest::Contains("x[1] = 0"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(an::power_law_fit({1.0, 2.0}, {-1.0, 2.0}), doctest::Contains("y[0] = -1"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(an::power_law_fit({1.0}, {1.0}), doctest::Contains("x must hold >= 2 points"),
                        std::invalid_argument);
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Host-only ordinary least-squares straight-line fit (e.g. strength against relative particle size).
+// Host-only ordinary least-squares straight-line fit (e.g. strength against relative particle size)
+// and the power law y = a x^n fitted as a line in log-log (e.g. a mean ice load against speed).
 #pragma once
 
 #include <cmath>
@@ -62,6 +63,39 @@ inline LinearFit linear_fit(const std::vector<double>& x, const std::vector<doub
   }
   f.r2 = syy > 0.0 ? 1.0 - ss_res / syy : 1.0;
   return f;
+}
+
+/// Result of fitting y = coefficient x^exponent by least squares on ln y = ln a + n ln x.
+struct PowerLawFit {
+  /// a, in (unit of y) / (unit of x)^n.
+  double coefficient = 0.0;
+  /// n, dimensionless.
+  double exponent = 0.0;
+  /// Coefficient of determination of the line in log-log, dimensionless.
+  double r2 = 0.0;
+};
+
+/// The power law y = a x^n through the points (x_i, y_i), every x_i and y_i finite and > 0: the
+/// least-squares line of ln y on ln x (linear_fit), n its slope and a = exp(intercept). It
+/// minimises relative, not absolute, residuals, so each point weighs alike whatever its size.
+/// Throws std::invalid_argument naming the first x_i or y_i that is not finite and positive, and
+/// as linear_fit for sizes that differ, fewer than 2 points or all x equal.
+inline PowerLawFit power_law_fit(const std::vector<double>& x, const std::vector<double>& y) {
+  auto logs = [](const std::vector<double>& v, const char* name) {
+    std::vector<double> out;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!(std::isfinite(v[i]) && v[i] > 0.0)) {
+        std::ostringstream msg;
+        msg << "power_law_fit: " << name << "[" << i << "] = " << v[i]
+            << " must be finite and > 0 (a power law is fitted in log-log)";
+        throw std::invalid_argument(msg.str());
+      }
+      out.push_back(std::log(v[i]));
+    }
+    return out;
+  };
+  const auto line = linear_fit(logs(x, "x"), logs(y, "y"));
+  return {std::exp(line.intercept), line.slope, line.r2};
 }
 
 }  // namespace icedem::analysis

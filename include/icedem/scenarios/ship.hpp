@@ -80,7 +80,14 @@ inline geometry::TriangleMesh hull_mesh(const Hull& h) {
       throw io::ParameterError(m);
     }
   }
-  auto mesh = geometry::read_stl(h.stl);
+  geometry::TriangleMesh mesh;
+  try {
+    mesh = geometry::read_stl(h.stl);
+  } catch (const std::runtime_error& e) {
+    // A file that is missing or not an STL: refused as a bad value of the key.
+    throw io::ParameterError("hull.stl = " + h.stl + " cannot be read (" + e.what() +
+                             "); allowed: an ASCII or binary STL file, closed and outward");
+  }
   geometry::require_closed(mesh, "hull.stl = " + h.stl);
   if (!(geometry::signed_volume(mesh) > 0))
     throw io::ParameterError("hull.stl = " + h.stl +
