@@ -19,8 +19,9 @@ int main(int argc, char** argv) try {
   const auto s = Scenario::run(sim, p);
   io::write_file_atomically(std::filesystem::path(p.output_dir) / "summary.txt",
                             [&](std::ostream& os) { examples::print_ship_broken_summary(os, s, p); });
+  examples::plot_ship_broken(p.output_dir, s);
   examples::print_ship_broken_summary(std::cout, s, p);
-  std::cout << "outputs in " << p.output_dir << ": loads.csv, summary.txt, params.cfg\n";
+  std::cout << "outputs in " << p.output_dir << ": loads.csv, summary.txt, params.cfg, resistance.png\n";
   return examples::ship_broken_ok(s) ? 0 : 1;
 } catch (const std::exception& e) {
   std::cerr << "error: " << e.what() << '\n';

@@ -4,6 +4,7 @@
 // usage: ship_broken_ice_study [--config=FILE] [key=value ...]   (--help lists every parameter)
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +13,7 @@
 
 #include "../ship_broken_ice/report.hpp"
 #include "icedem/analysis/fit.hpp"
+#include "icedem/io/csv.hpp"
 #include "icedem/io/file.hpp"
 #include "icedem/io/lists.hpp"
 #include "icedem/io/params.hpp"
@@ -70,7 +72,7 @@ int main(int argc, char** argv) try {
   std::filesystem::create_directories(dir);
   // Rewritten whole after each case (io::write_text_file): a study stopped midway leaves the
   // table of the cases done, never half a row.
-  std::string table = "speed_m_per_s,mean_N,std_N,max_N,samples,window_from_m,window_to_m,floes,wall_s\n";
+  std::string table = "speed_m_per_s,mean_N,sem_N,std_N,max_N,samples,window_from_m,window_to_m,floes,wall_s\n";
   std::vector<double> speeds, means;
   std::string rows;  // the table printed at the end
   int bad = 0;
@@ -80,6 +82,7 @@ int main(int argc, char** argv) try {
     const auto s = Ship::run(sim, p);
     io::write_file_atomically(std::filesystem::path(p.output_dir) / "summary.txt",
                               [&](std::ostream& os) { examples::print_ship_broken_summary(os, s, p); });
+    examples::plot_ship_broken(p.output_dir, s);
     examples::print_ship_broken_summary(std::cout, s, p);
     const bool ok = examples::ship_broken_ok(s);
     bad += !ok;
@@ -87,31 +90,45 @@ int main(int argc, char** argv) try {
       speeds.push_back(p.speed);
       means.push_back(s.resistance.mean);
     }
-    table += num(p.speed) + ',' + num(s.resistance.mean) + ',' + num(s.resistance.std_dev) + ',' +
-             num(s.resistance.max) + ',' + std::to_string(s.steady_samples) + ',' + num(s.steady_from) + ',' +
+    table += num(p.speed) + ',' + num(s.resistance.mean) + ',' + num(s.mean_error) + ',' + num(s.resistance.std_dev) +
+             ',' + num(s.resistance.max) + ',' + std::to_string(s.steady_samples) + ',' + num(s.steady_from) + ',' +
              num(s.steady_to) + ',' + std::to_string(s.floes) + ',' + num(s.wall_s) + '\n';
     io::write_text_file(dir / "study.csv", table);
     char row[128];
-    std::snprintf(row, sizeof row, "%-10g %12.4g %12.4g %10zu\n", p.speed, s.resistance.mean, s.resistance.std_dev,
-                  s.steady_samples);
+    std::snprintf(row, sizeof row, "%-10g %12.4g %12.2g %12.4g %10zu\n", p.speed, s.resistance.mean, s.mean_error,
+                  s.resistance.std_dev, s.steady_samples);
     rows += row;
   }
-  std::printf("%-10s %12s %12s %10s\n%s", "v [m/s]", "mean [N]", "std [N]", "samples", rows.c_str());
+  std::printf("%-10s %12s %12s %12s %10s\n%s", "v [m/s]", "mean [N]", "sem [N]", "std [N]", "samples", rows.c_str());
   std::string fit_text;
   if (speeds.size() >= 2) {
     const auto f = analysis::power_law_fit(speeds, means);
     char b[256];
     std::snprintf(b, sizeof b,
-                  "mean resistance = %.4g v^%.3f N (v in m/s; log-log least squares, r2 = %.3f, %zu speeds)\n",
-                  f.coefficient, f.exponent, f.r2, speeds.size());
+                  "mean resistance = %.4g v^%.3f N (v in m/s; log-log least squares over %zu speeds: exponent "
+                  "standard error %.2g, r2 = %.3f)\n",
+                  f.coefficient, f.exponent, speeds.size(), f.exponent_error, f.r2);
     fit_text = b;
     io::write_text_file(dir / "fit.txt", fit_text);
+    // The means and the fitted law at the same speeds, on log-log axes (the law a straight line).
+    io::CsvWriter csv(dir / "fit.csv", {"v", "mean_N", "fit_N"});
+    for (std::size_t k = 0; k < speeds.size(); ++k)
+      csv.row({speeds[k], means[k], f.coefficient * std::pow(speeds[k], f.exponent)});
+    csv.flush();
+    io::plot_png(io::XyPlotSpec{.series = {{dir / "fit.csv", "v", "mean_N", "DEM, steady mean", io::PlotStyle::points},
+                                           {dir / "fit.csv", "v", "fit_N", "a v^n", io::PlotStyle::lines}},
+                                .title = "steady mean resistance in broken ice against speed",
+                                .x_label = "ship speed v [m/s]",
+                                .y_label = "mean resistance [N]",
+                                .png = dir / "resistance_vs_speed.png",
+                                .log_x = true,
+                                .log_y = true});
   } else {
     fit_text = "no fit: fewer than 2 runs with a positive mean resistance\n";
   }
   std::cout << fit_text << "study: " << cases.size() << " runs in "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s; outputs in "
-            << sp.output_dir << ": study.csv, fit.txt, one folder per run\n";
+            << sp.output_dir << ": study.csv, fit.txt, fit.csv, resistance_vs_speed.png, one folder per run\n";
   return bad ? 1 : 0;
 } catch (const std::exception& e) {
   std::cerr << "error: " << e.what() << '\n';

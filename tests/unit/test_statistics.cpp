@@ -140,6 +140,7 @@ TEST_CASE("power_law_fit: an exact power law gives its coefficient and exponent"
   CHECK(f.exponent == doctest::Approx(2.0).epsilon(1e-13).scale(0));
   CHECK(f.coefficient == doctest::Approx(3.7).epsilon(1e-13).scale(0));
   CHECK(f.r2 == doctest::Approx(1.0).epsilon(1e-13).scale(0));
+  CHECK(f.exponent_error < 1e-13);
   std::vector<double> u{0.01, 0.1, 1.0, 10.0}, w;
   for (double v : u) w.push_back(0.5 * std::pow(v, -1.5));
   const auto g = an::power_law_fit(u, w);
@@ -156,6 +157,10 @@ TEST_CASE("power_law_fit: scattered points are fitted in log-log, by hand") {
   CHECK(f.exponent == doctest::Approx(1.0).epsilon(1e-14));
   CHECK(f.coefficient == doctest::Approx(std::exp(1.0 / 3.0)).epsilon(1e-14));
   CHECK(f.r2 == doctest::Approx(0.75).epsilon(1e-14));
+  // Residuals -1/3, 2/3, -1/3 about y = x + 1/3: SS_res = 2/3 on 1 degree of freedom, Sxx = 2, so
+  // the exponent's standard error is sqrt(2/3 / 2) = sqrt(1/3); with two points there is none.
+  CHECK(f.exponent_error == doctest::Approx(std::sqrt(1.0 / 3.0)).epsilon(1e-14));
+  CHECK(std::isnan(an::power_law_fit({1.0, 2.0}, {1.0, 4.0}).exponent_error));
 }
 
 TEST_CASE("power_law_fit refuses what has no logarithm, naming the point") {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -73,6 +74,9 @@ struct PowerLawFit {
   double exponent = 0.0;
   /// Coefficient of determination of the line in log-log, dimensionless.
   double r2 = 0.0;
+  /// Standard error of the exponent from the scatter about the line, dimensionless:
+  /// sqrt(SS_res / (N - 2) / Sxx) in logs (ordinary least squares); NaN for N = 2 points.
+  double exponent_error = 0.0;
 };
 
 /// The power law y = a x^n through the points (x_i, y_i), every x_i and y_i finite and > 0: the
@@ -94,8 +98,19 @@ inline PowerLawFit power_law_fit(const std::vector<double>& x, const std::vector
     }
     return out;
   };
-  const auto line = linear_fit(logs(x, "x"), logs(y, "y"));
-  return {std::exp(line.intercept), line.slope, line.r2};
+  const auto lx = logs(x, "x"), ly = logs(y, "y");
+  const auto line = linear_fit(lx, ly);
+  double mx = 0.0, ss_res = 0.0, sxx = 0.0;
+  for (double v : lx) mx += v;
+  mx /= static_cast<double>(lx.size());
+  for (std::size_t i = 0; i < lx.size(); ++i) {
+    const double r = ly[i] - (line.slope * lx[i] + line.intercept);
+    ss_res += r * r;
+    sxx += (lx[i] - mx) * (lx[i] - mx);
+  }
+  const double dof = static_cast<double>(lx.size()) - 2.0;
+  const double se = dof > 0 ? std::sqrt(ss_res / dof / sxx) : std::numeric_limits<double>::quiet_NaN();
+  return {std::exp(line.intercept), line.slope, line.r2, se};
 }
 
 }  // namespace icedem::analysis

@@ -190,7 +190,7 @@ struct ShipBrokenIce {
     return sim;
   }
 
-  /// What a run records at each sample (the ship::load_row columns and the ice's kinetic energy).
+  /// What a run keeps of each sample for its summary: time, travel, resistance, vertical force.
   struct Records {
     std::vector<double> t, distance, resistance, fz;  ///< s, m, N, N
   };
@@ -211,10 +211,36 @@ struct ShipBrokenIce {
     double window_t0 = 0, window_t1 = 0;    ///< its times, s (t1: steady_to or t_end)
     std::size_t steady_samples = 0;
     analysis::LoadStatistics resistance;  ///< over the steady window, N (empty with too few samples)
-    double mean_fz = 0;                   ///< mean vertical ice force on the hull over the window, N
+    /// Standard error of the window's mean resistance, N, by batch means (batch_error).
+    double mean_error = 0;
+    double mean_fz = 0;  ///< mean vertical ice force on the hull over the window, N
     double wall_s = 0, simulated_s = 0;
     std::uint64_t steps = 0;
   };
+
+  /// Batches of the window for the standard error of its mean.
+  static constexpr std::size_t error_batches = 8;
+  /// Standard error of the mean of x by batch means (Flyvbjerg & Petersen 1989, J. Chem. Phys.
+  /// 91, 461): x cut into error_batches contiguous batches, sqrt(sum (m_k - M)^2 / (B (B - 1)))
+  /// over their means m_k. The samples of a load record are correlated over a floe's impact
+  /// and more, so the naive std / sqrt(n) would be too small; batches several events long are
+  /// nearly independent (here 0.1-0.3 s of travel each).
+  static double batch_error(const std::vector<double>& x) {
+    const std::size_t b = error_batches, n = x.size();
+    if (n < b) return std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> m(b, 0.0);
+    double all = 0;
+    for (std::size_t k = 0; k < b; ++k) {
+      const std::size_t lo = k * n / b, hi = (k + 1) * n / b;
+      for (std::size_t i = lo; i < hi; ++i) m[k] += x[i];
+      m[k] /= double(hi - lo);
+      all += m[k];
+    }
+    all /= double(b);
+    double ss = 0;
+    for (double v : m) ss += (v - all) * (v - all);
+    return std::sqrt(ss / double(b * (b - 1)));
+  }
 
   /// The steady window's statistics of a run's records.
   static Summary summarise(const Records& r, const Params& p, const ship::Layout& l) {
@@ -237,6 +263,7 @@ struct ShipBrokenIce {
     out.steady_samples = steady.size();
     if (steady.size() >= min_window_samples) {
       out.resistance = analysis::load_statistics(steady);
+      out.mean_error = batch_error(steady);
       out.mean_fz = fz / double(steady.size());
     }
     return out;
