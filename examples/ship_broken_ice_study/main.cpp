@@ -2,6 +2,7 @@
 // Ship in broken ice over a list of speeds: the steady mean resistance of each run and the
 // power law mean = a v^n fitted to them (source paper sec. 3.2, Fig. 14: nearly square).
 // usage: ship_broken_ice_study [--config=FILE] [key=value ...]   (--help lists every parameter)
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -72,8 +73,9 @@ int main(int argc, char** argv) try {
   std::filesystem::create_directories(dir);
   // Rewritten whole after each case (io::write_text_file): a study stopped midway leaves the
   // table of the cases done, never half a row.
-  std::string table = "speed_m_per_s,mean_N,sem_N,std_N,max_N,samples,window_from_m,window_to_m,floes,wall_s\n";
-  std::vector<double> speeds, means;
+  std::string table =
+      "speed_m_per_s,mean_N,sem_N,std_N,max_N,mean_Fz_N,samples,window_from_m,window_to_m,floes,wall_s\n";
+  std::vector<double> speeds, means, lifts;
   std::string rows;  // the table printed at the end
   int bad = 0;
   for (const auto& p : cases) {
@@ -89,26 +91,35 @@ int main(int argc, char** argv) try {
     if (ok) {
       speeds.push_back(p.speed);
       means.push_back(s.resistance.mean);
+      lifts.push_back(s.mean_fz);
     }
     table += num(p.speed) + ',' + num(s.resistance.mean) + ',' + num(s.mean_error) + ',' + num(s.resistance.std_dev) +
-             ',' + num(s.resistance.max) + ',' + std::to_string(s.steady_samples) + ',' + num(s.steady_from) + ',' +
-             num(s.steady_to) + ',' + std::to_string(s.floes) + ',' + num(s.wall_s) + '\n';
+             ',' + num(s.resistance.max) + ',' + num(s.mean_fz) + ',' + std::to_string(s.steady_samples) + ',' +
+             num(s.steady_from) + ',' + num(s.steady_to) + ',' + std::to_string(s.floes) + ',' + num(s.wall_s) + '\n';
     io::write_text_file(dir / "study.csv", table);
     char row[128];
-    std::snprintf(row, sizeof row, "%-10g %12.4g %12.2g %12.4g %10zu\n", p.speed, s.resistance.mean, s.mean_error,
-                  s.resistance.std_dev, s.steady_samples);
+    std::snprintf(row, sizeof row, "%-10g %12.4g %12.2g %12.4g %12.4g %10zu\n", p.speed, s.resistance.mean,
+                  s.mean_error, s.resistance.std_dev, s.mean_fz, s.steady_samples);
     rows += row;
   }
-  std::printf("%-10s %12s %12s %12s %10s\n%s", "v [m/s]", "mean [N]", "sem [N]", "std [N]", "samples", rows.c_str());
+  std::printf("%-10s %12s %12s %12s %12s %10s\n%s", "v [m/s]", "mean [N]", "sem [N]", "std [N]", "mean Fz [N]",
+              "samples", rows.c_str());
   std::string fit_text;
-  if (speeds.size() >= 2) {
-    const auto f = analysis::power_law_fit(speeds, means);
+  // The paper's Fig. 14 shows the mean loads in x and z: both are fitted, resistance first.
+  auto fit_line = [&](const char* what, const std::vector<double>& y) {
+    if (std::any_of(y.begin(), y.end(), [](double v) { return !(v > 0); }))
+      return std::string("no fit of the ") + what + ": a mean is not positive\n";
+    const auto f = analysis::power_law_fit(speeds, y);
     char b[256];
     std::snprintf(b, sizeof b,
-                  "mean resistance = %.4g v^%.3f N (v in m/s; log-log least squares over %zu speeds: exponent "
-                  "standard error %.2g, r2 = %.3f)\n",
-                  f.coefficient, f.exponent, speeds.size(), f.exponent_error, f.r2);
-    fit_text = b;
+                  "%s = %.4g v^%.3f N (v in m/s; log-log least squares over %zu speeds: exponent standard error "
+                  "%.2g, r2 = %.3f)\n",
+                  what, f.coefficient, f.exponent, speeds.size(), f.exponent_error, f.r2);
+    return std::string(b);
+  };
+  if (speeds.size() >= 2) {
+    const auto f = analysis::power_law_fit(speeds, means);
+    fit_text = fit_line("mean resistance", means) + fit_line("mean vertical force", lifts);
     io::write_text_file(dir / "fit.txt", fit_text);
     // The means and the fitted law at the same speeds, on log-log axes (the law a straight line).
     io::CsvWriter csv(dir / "fit.csv", {"v", "mean_N", "fit_N"});
