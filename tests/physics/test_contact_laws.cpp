@@ -539,7 +539,8 @@ TEST_CASE_TEMPLATE_DEFINE("contact law: the damping ratio it reports is its forc
   }
 }
 TEST_CASE_TEMPLATE_APPLY(
-    damping_ratio_matrix, std::tuple<icedem::contact::HertzMindlin<double>, icedem::contact::LinearSpringDashpot<double>>);
+    damping_ratio_matrix,
+    std::tuple<icedem::contact::HertzMindlin<double>, icedem::contact::LinearSpringDashpot<double>>);
 
 // A heavily damped contact needs a shorter step (issue 15: ice_restitution = 1e-4 blew up a
 // sheet at the undamped step): the linear law's critical step is 2 sqrt(m* / kn) (sqrt(1 +

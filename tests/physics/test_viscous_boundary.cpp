@@ -22,18 +22,18 @@
 namespace {
 
 using V3 = icedem::math::Vec3<double>;
-using Pb = icedem::Policies<icedem::shapes::Sphere<double>, icedem::contact::HertzMindlin<double>,
-                            icedem::bonds::ParallelBond<double>, icedem::integrators::VelocityVerlet,
-                            ICEDEM_TEST_BACKEND>;
+using Pb =
+    icedem::Policies<icedem::shapes::Sphere<double>, icedem::contact::HertzMindlin<double>,
+                     icedem::bonds::ParallelBond<double>, icedem::integrators::VelocityVerlet, ICEDEM_TEST_BACKEND>;
 using Sim = icedem::Simulation<Pb>;
 
 constexpr double pi = icedem::math::pi<double>;
-constexpr int n = 100;           // spheres
-constexpr double r = 0.01;       // sphere radius, m
-constexpr double a = 2.2 * r;    // spacing, m: a gap of 0.2 r, so no contact forms under the
-                                 // bar's strain v0 / c ~ 2e-4 (a displacement of 5 um a bond)
-constexpr double e_b = 1e8;      // bond modulus, Pa
-constexpr double v0 = 0.1;       // m/s, toward the wall (-x)
+constexpr int n = 100;                      // spheres
+constexpr double r = 0.01;                  // sphere radius, m
+constexpr double a = 2.2 * r;               // spacing, m: a gap of 0.2 r, so no contact forms under the
+                                            // bar's strain v0 / c ~ 2e-4 (a displacement of 5 um a bond)
+constexpr double e_b = 1e8;                 // bond modulus, Pa
+constexpr double v0 = 0.1;                  // m/s, toward the wall (-x)
 constexpr double k = e_b * pi * r * r / a;  // axial spring of a bond, N/m
 
 struct Run {
@@ -153,7 +153,7 @@ TEST_CASE("viscous boundary: a sheet's band carries the face's impedance rho c h
   for (const char* packing : {"hcp", "random"}) {
     ice.packing.packing = packing;
     const auto sheet = icedem::scenarios::floating_sheet(0, -0.2, 0.6, 0.4, ice.thickness, ice.radius, ice.packing,
-                                                        ice.ice_density, 1025.0);
+                                                         ice.ice_density, 1025.0);
     const double x_face = 0.08;  // the rear band: 4 radii
     const auto b = icedem::scenarios::level_ice::viscous_rear<double>(ice, sheet, x_face, 0.4);
     double m_band = 0;

@@ -34,8 +34,8 @@ using Governor = icedem::detail::ThreadGovernor<FourThreads, FakeClock>;
 void run(Governor& g, int n, const std::function<double(int)>& cost) {
   for (int k = 0; k < n; ++k) {
     g.tick();
-    FakeClock::t += std::chrono::duration_cast<FakeClock::duration>(
-        std::chrono::duration<double>(cost(FourThreads::threads)));
+    FakeClock::t +=
+        std::chrono::duration_cast<FakeClock::duration>(std::chrono::duration<double>(cost(FourThreads::threads)));
   }
 }
 

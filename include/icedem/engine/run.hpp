@@ -67,7 +67,7 @@ struct BackendOf {
   using type = void;
 };
 template <class Sim>
-  requires requires { typename Sim::Backend; }
+requires requires { typename Sim::Backend; }
 struct BackendOf<Sim> {
   using type = typename Sim::Backend;
 };

@@ -23,10 +23,10 @@ namespace icedem {
 /// v_far. A constant mean push P through the face lags the band behind v_far by P / (rho c A).
 template <class T>
 struct ViscousBoundary {
-  T rate_normal = T(0);                   ///< along `normal`, 1/s; 0 = no boundary
-  T rate_shear = T(0);                    ///< horizontal, across `normal`, 1/s
-  math::Vec3<T> normal{T(1), T(0), T(0)}; ///< unit, horizontal (z = 0)
-  math::Vec3<T> velocity{};               ///< the far field's, m/s: state, changed between steps
+  T rate_normal = T(0);                    ///< along `normal`, 1/s; 0 = no boundary
+  T rate_shear = T(0);                     ///< horizontal, across `normal`, 1/s
+  math::Vec3<T> normal{T(1), T(0), T(0)};  ///< unit, horizontal (z = 0)
+  math::Vec3<T> velocity{};                ///< the far field's, m/s: state, changed between steps
 
   /// The dashpot's force on an element of mass m (kg) at velocity v (m/s), N; z is never touched.
   ICEDEM_HD math::Vec3<T> force(T m, const math::Vec3<T>& v) const {

@@ -348,8 +348,8 @@ class Simulation : public SimulationQueries<P> {
       // shorter (0.77 at alpha = 0.7, where a dry bonded beam broke 415 bonds at 0.8 of the
       // undamped step and none at 0.7).
       dt_critical_ /= std::sqrt(T(1) + settings_.local_damping);
-      dt_limit_ += ", with local damping " + std::to_string(double(settings_.local_damping)) +
-                   " (x 1 / sqrt(1 + alpha))";
+      dt_limit_ +=
+          ", with local damping " + std::to_string(double(settings_.local_damping)) + " (x 1 / sqrt(1 + alpha))";
     }
     dt_ = detail::chosen_step(settings_, dt_critical_, dt_limit_);
   }

@@ -134,11 +134,10 @@ inline void check_field(const IceParams& p, double length, double width, double 
                "exceed pi r^2 = ", disc, " m^2; allowed range (", std::sqrt(disc / p.concentration), ", inf) m");
   const double seeds = length * width / f.floe_area;
   if (!(seeds >= 2.5) || !(seeds < double(geometry::FloeFieldParams::max_seeds) + 0.5))
-    io::refuse("floe_size = ", p.floe_size, " m gives round(field_length x field_width / floe_size^2) = ",
-               std::round(seeds), " floes; allowed range [",
-               std::sqrt(length * width / double(geometry::FloeFieldParams::max_seeds)), ", ",
-               std::sqrt(length * width / 2.5), "] m (3 to ", std::to_string(geometry::FloeFieldParams::max_seeds),
-               " floes)");
+    io::refuse(
+        "floe_size = ", p.floe_size, " m gives round(field_length x field_width / floe_size^2) = ", std::round(seeds),
+        " floes; allowed range [", std::sqrt(length * width / double(geometry::FloeFieldParams::max_seeds)), ", ",
+        std::sqrt(length * width / 2.5), "] m (3 to ", std::to_string(geometry::FloeFieldParams::max_seeds), " floes)");
   // A floe of the mean size meeting the structure at U sinks into it by U sqrt(m / kn) on one
   // point (the linear spring's amplitude); beyond r / 2 its core would near the wall.
   const double mass = p.ice_density * p.concentration * f.floe_area * p.thickness;

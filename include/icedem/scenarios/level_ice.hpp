@@ -242,8 +242,7 @@ ViscousBoundary<T> viscous_band(const LevelIceParams& ice, const FloatingSheet& 
 /// drifting in +x: viscous_band over the elements behind the face, normal +x.
 template <class T>
 ViscousBoundary<T> viscous_rear(const LevelIceParams& ice, const FloatingSheet& sheet, double x_face, double width) {
-  return viscous_band<T>(
-      ice, sheet, [&](std::size_t k) { return sheet.packing.x[k].x < x_face; }, width, {1, 0, 0});
+  return viscous_band<T>(ice, sheet, [&](std::size_t k) { return sheet.packing.x[k].x < x_face; }, width, {1, 0, 0});
 }
 
 /// The ice material of the sheet: sea ice with the sheet's element density (its mass per area

@@ -161,8 +161,9 @@ struct LevelIceCone {
         io::refuse("feed_length = ", p.feed_length, " m cannot keep up with the drift: the ice drifts ", travel,
                    " m by t_end; allowed range (", travel + 4 * p.radius, ", inf) m, or 0 for no feed");
       if (p.drive != 0)
-        io::refuse("drive = ", std::to_string(p.drive), " with feed_length = ", p.feed_length,
-                   " m: a fed sheet is driven by its rigid reservoir; allowed: drive = 0 with feed, or feed_length = 0");
+        io::refuse(
+            "drive = ", std::to_string(p.drive), " with feed_length = ", p.feed_length,
+            " m: a fed sheet is driven by its rigid reservoir; allowed: drive = 0 with feed, or feed_length = 0");
     } else {
       // The two driven rear rows (4 radii) must not reach the cone face.
       const double reach = p.sheet_length - 4 * p.radius + p.gap;

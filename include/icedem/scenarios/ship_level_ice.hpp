@@ -202,9 +202,9 @@ struct ShipLevelIce {
                         .edges = 4u | 8u};
     const double inner = p.field_width / 2 - hold_band(p);
     if (p.edge_hold == 3)
-      s.boundary = level_ice::viscous_band<T>(
-          p, sheet, [&](std::size_t k) { return std::abs(sheet.packing.x[k].y) > inner; }, 2 * p.field_length,
-          {0, 1, 0});
+      s.boundary =
+          level_ice::viscous_band<T>(p, sheet, [&](std::size_t k) { return std::abs(sheet.packing.x[k].y) > inner; },
+                                     2 * p.field_length, {0, 1, 0});
     Simulation<Config> sim(s);
     const unsigned m_ice = sim.add_material(level_ice::material(p, sheet));
     const unsigned m_steel = sim.add_material(contact::steel());
