@@ -37,6 +37,33 @@ Simulation<Bonded> bonded_pair(const Settings<T>& s, double r) {
   return sim;
 }
 
+/// The ringing sheet of the stability tests: a 4-layer HCP sheet (216 spheres, 0.3 x 0.3 x
+/// 0.15 m, r = 0.02 m) of unbreakable bonds (E_b = 144 MPa unless `bonds` says otherwise), small
+/// velocities and spins from a fixed LCG stream, no contact damping (e = 1).
+Simulation<Bonded> ringing_sheet(const Settings<T>& s, bonds::ParallelBond<T>::Params bonds) {
+  Simulation<Bonded> sim(s);
+  contact::Material ice = contact::sea_ice();
+  ice.restitution = 1.0;
+  const unsigned m = sim.add_material(ice);
+  std::uint32_t state = 12345u;
+  auto u = [&state] {  // fixed LCG stream in [-0.5, 0.5)
+    state = state * 1664525u + 1013904223u;
+    return double(state) / 4294967296.0 - 0.5;
+  };
+  for (const auto& q : scenarios::hcp_packing({0.3, 0.3, 0.15, 0.02}))
+    sim.add_element({q.x, q.y, q.z}, 0.02, m, {1e-4 * u(), 1e-4 * u(), 1e-4 * u()},
+                    {0.01 * u(), 0.01 * u(), 0.01 * u()});
+  sim.set_bond_params(bonds);
+  sim.bond_neighbours(1e-6);
+  sim.initialize();
+  return sim;
+}
+constexpr bonds::ParallelBond<T>::Params unbreakable{.modulus = 1.44e8,
+                                                     .stiffness_ratio = 2.5,
+                                                     .radius_multiplier = 1.0,
+                                                     .tensile_strength = 1e15,
+                                                     .shear_strength = 1e15};
+
 }  // namespace
 
 TEST_CASE("time step: automatic step is dt_safety x 2 / omega_max of the bonded network") {
@@ -72,25 +99,7 @@ TEST_CASE("time step: a bonded HCP sheet is stable just below the critical step 
     Settings<T> s;
     s.gravity = {0, 0, 0};
     s.dt_safety = safety;
-    Simulation<Bonded> sim(s);
-    contact::Material ice = contact::sea_ice();
-    ice.restitution = 1.0;
-    const unsigned m = sim.add_material(ice);
-    std::uint32_t state = 12345u;
-    auto u = [&state] {  // fixed LCG stream in [-0.5, 0.5)
-      state = state * 1664525u + 1013904223u;
-      return double(state) / 4294967296.0 - 0.5;
-    };
-    for (const auto& q : scenarios::hcp_packing({0.3, 0.3, 0.15, 0.02}))
-      sim.add_element({q.x, q.y, q.z}, 0.02, m, {1e-4 * u(), 1e-4 * u(), 1e-4 * u()},
-                      {0.01 * u(), 0.01 * u(), 0.01 * u()});
-    sim.set_bond_params({.modulus = 1.44e8,
-                         .stiffness_ratio = 2.5,
-                         .radius_multiplier = 1.0,
-                         .tensile_strength = 1e15,
-                         .shear_strength = 1e15});
-    sim.bond_neighbours(1e-6);
-    sim.initialize();
+    auto sim = ringing_sheet(s, unbreakable);
     REQUIRE(sim.size() == 216);
     auto energy = [&sim] {
       const auto e = sim.energies();
@@ -127,26 +136,7 @@ TEST_CASE("time step: local damping alpha shortens the critical step by 1 / sqrt
     s.gravity = {0, 0, 0};
     s.dt_safety = safety;
     s.local_damping = alpha;
-    Simulation<Bonded> sim(s);
-    contact::Material ice = contact::sea_ice();
-    ice.restitution = 1.0;
-    const unsigned m = sim.add_material(ice);
-    std::uint32_t state = 12345u;
-    auto u = [&state] {
-      state = state * 1664525u + 1013904223u;
-      return double(state) / 4294967296.0 - 0.5;
-    };
-    for (const auto& q : scenarios::hcp_packing({0.3, 0.3, 0.15, 0.02}))
-      sim.add_element({q.x, q.y, q.z}, 0.02, m, {1e-4 * u(), 1e-4 * u(), 1e-4 * u()},
-                      {0.01 * u(), 0.01 * u(), 0.01 * u()});
-    sim.set_bond_params({.modulus = 1.44e8,
-                         .stiffness_ratio = 2.5,
-                         .radius_multiplier = 1.0,
-                         .tensile_strength = 1e15,
-                         .shear_strength = 1e15});
-    sim.bond_neighbours(1e-6);
-    sim.initialize();
-    return sim;
+    return ringing_sheet(s, unbreakable);
   };
   const double undamped = sheet(0.0, 1.0).critical_time_step();
   auto damped = sheet(0.7, 0.95);
@@ -181,29 +171,14 @@ TEST_CASE("time step: bond dashpots shorten the critical step to 2 (sqrt(1 + zet
     Settings<T> s;
     s.gravity = {0, 0, 0};
     s.dt_safety = safety;
-    Simulation<Bonded> sim(s);
-    contact::Material ice = contact::sea_ice();
-    ice.restitution = 1.0;
-    const unsigned m = sim.add_material(ice);
-    std::uint32_t state = 12345u;
-    auto u = [&state] {
-      state = state * 1664525u + 1013904223u;
-      return double(state) / 4294967296.0 - 0.5;
-    };
-    for (const auto& q : scenarios::hcp_packing({0.3, 0.3, 0.15, 0.02}))
-      sim.add_element({q.x, q.y, q.z}, r, m, {1e-4 * u(), 1e-4 * u(), 1e-4 * u()},
-                      {0.01 * u(), 0.01 * u(), 0.01 * u()});
     auto zeta = [&](double k, double mm) { return 0.5 * beta * std::sqrt(k / mm); };
-    sim.set_bond_params({.modulus = eb,
-                         .tensile_strength = 1e15,
-                         .shear_strength = 1e15,
-                         .damping_normal = zeta(kn, m_red),
-                         .damping_shear = zeta(ks, m_red),
-                         .damping_twist = zeta(ks * r * r / 2, i_red),
-                         .damping_bending = zeta(kn * r * r / 4, i_red)});
-    sim.bond_neighbours(1e-6);
-    sim.initialize();
-    return sim;
+    return ringing_sheet(s, {.modulus = eb,
+                             .tensile_strength = 1e15,
+                             .shear_strength = 1e15,
+                             .damping_normal = zeta(kn, m_red),
+                             .damping_shear = zeta(ks, m_red),
+                             .damping_twist = zeta(ks * r * r / 2, i_red),
+                             .damping_bending = zeta(kn * r * r / 4, i_red)});
   };
   const double omega = 2 / sheet(0, 1).critical_time_step();
   const double beta = 1 / omega;
