@@ -35,11 +35,13 @@ icedem::Settings<T> water_settings(T level, T cd, T cm) {
 }
 
 /// Material of density rho (kg/m^3). No contact occurs; the soft contact modulus only keeps the
-/// Rayleigh step of a 5 cm sphere (6.1e-4 s at 500 kg/m^3) above dt.
+/// Rayleigh step of a 5 cm sphere (6.1e-4 s at 500 kg/m^3) above dt, and e = 1 keeps a dashpot
+/// that never acts from shortening it (by 0.64 at e = 0.3).
 icedem::contact::Material of_density(T rho) {
   auto m = icedem::contact::sea_ice();
   m.density = rho;
   m.youngs_modulus = 1e8;
+  m.restitution = 1.0;
   return m;
 }
 
