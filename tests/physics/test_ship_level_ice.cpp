@@ -108,7 +108,7 @@ TEST_CASE("ship in level ice: bad input is refused with the parameter's name and
   refuses(
       p, [](auto& q) { q.dt = 1e-13; }, "dt = 1e-13 s needs");
   refuses(
-      p, [](auto& q) { q.edge_hold = 3; }, "edge_hold");
+      p, [](auto& q) { q.edge_hold = 4; }, "edge_hold");
   refuses(
       p, [](auto& q) { q.speed = -1; }, "speed");
   refuses(
