@@ -3,6 +3,7 @@
 // parameter; a CI-sized transit feels exactly no load before its hull reaches the first floe
 // (the time predicted from the geometry), is resisted on average once in the ice, and repeats
 // bit for bit (on OpenMP as on Serial).
+#include "support/ci_ship.hpp"
 #include "support/doctest_config.hpp"
 
 #include <algorithm>
@@ -40,25 +41,14 @@ Ship::Params small(const std::string& dir) {
   Ship::Params p;
   p.field_length = 0.5;
   p.field_width = 0.4;
-  p.hull.form.length = 1.0;
-  p.hull.form.beam = 0.2;
-  p.hull.form.draft = 0.1;
-  p.hull.form.depth = 0.2;
-  p.hull.form.bow_length = 0.2;
-  p.hull.form.parallel_length = 0.5;
-  p.hull.form.bow_segments = 6;
+  test::ci_hull(p.hull);
   p.gap = 0.02;
   p.ramp_time = 0.05;
   p.output_dir = (std::filesystem::temp_directory_path() / dir).string();
   return p;
 }
 
-std::string slurp(const std::filesystem::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::slurp;
 
 /// loads.csv of a run of p on Backend, as bytes (its folder removed after).
 template <class Backend>

@@ -3,6 +3,7 @@
 // CI-sized transit meets no ice before the gap is closed, breaks the ice at the bow, is resisted
 // in the steady window and freed after the exit; the records repeat bit for bit, on OpenMP as on
 // Serial, and a resumed run writes those of the uncut one.
+#include "support/ci_ship.hpp"
 #include "support/doctest_config.hpp"
 
 #include <cmath>
@@ -34,25 +35,14 @@ Ship::Params small(const std::string& dir) {
   p.thickness = 0.11;
   p.field_length = 0.4;
   p.field_width = 0.45;
-  p.hull.form.length = 1.0;
-  p.hull.form.beam = 0.2;
-  p.hull.form.draft = 0.1;
-  p.hull.form.depth = 0.2;
-  p.hull.form.bow_length = 0.2;
-  p.hull.form.parallel_length = 0.5;
-  p.hull.form.bow_segments = 6;
+  test::ci_hull(p.hull);
   p.gap = 0.02;
   p.ramp_time = 0.05;
   p.output_dir = (std::filesystem::temp_directory_path() / dir).string();
   return p;
 }
 
-std::string slurp(const std::filesystem::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::slurp;
 
 template <class C>
 Ship::Summary run_case(const Ship::Params& p) {
