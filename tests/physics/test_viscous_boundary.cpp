@@ -18,6 +18,12 @@
 // stands for the bar beyond it: the far field keeps moving at v0, the wave leaves, the wall load
 // stays Z v0 and the chain comes to rest. A free far end instead reflects the wave, and the
 // chain's kinetic energy comes back.
+//
+// Fed, the bar goes on behind a feed line as a rigid reservoir moving with the ice. A reservoir
+// bonded to the bar is a piston: the wave reflects at it as at a wall moving at v0, and each
+// round trip adds Z v0 to the wall load. With Settings::bonds_form_at_release the reservoir's
+// bonds carry nothing until its ice crosses the feed line, the band in front of the line is the
+// dashpot, and the reservoir follows the band: the bar is semi-infinite again.
 
 namespace {
 
@@ -41,12 +47,21 @@ struct Run {
   double transit = 0;    // L / c, s
   double wall_mean = 0;  // wall load over [3, 6] L / c, N
   double wall_min = 0, wall_max = 0;
-  double kinetic_max = 0;  // over [3, 6] L / c, J
-  double kinetic_0 = 0;    // at the start, J
+  double kinetic_max = 0;      // over [3, 6] L / c, J
+  double kinetic_0 = 0;        // at the start, J
+  double reservoir_speed = 0;  // fed: the reservoir's at the end, m/s (+ toward the wall)
 };
 
-Run impact(bool viscous) {
+enum class Rear { free_end, dashpot, fed_viscous, fed_rigid };
+constexpr int reservoir = 20;  // spheres behind the feed line when fed
+
+Run impact(Rear rear) {
+  const bool viscous = rear == Rear::dashpot || rear == Rear::fed_viscous;
+  const bool fed = rear == Rear::fed_viscous || rear == Rear::fed_rigid;
+  const int total = fed ? n + reservoir : n;
+  const double x_feed = (n - 0.5) * a;  // the feed line: the reservoir lies beyond it
   icedem::Settings<double> s;
+  s.bonds_form_at_release = rear == Rear::fed_viscous;
   s.gravity = {0, 0, 0};
   auto ice = icedem::contact::sea_ice();
   ice.restitution = 1.0;  // no contact forms; e = 1 skips the damping solve
@@ -60,16 +75,28 @@ Run impact(bool viscous) {
   s.dt = 0.1 / omega;  // a tenth of the chain's 2 / omega_max = 1 / omega
   Sim sim(s);
   const auto mat = sim.add_material(ice);
-  for (int i = 0; i < n; ++i) sim.add_element({i * a, 0, 0}, r, mat, {i == 0 ? 0.0 : -v0, 0, 0});
+  for (int i = 0; i < total; ++i) sim.add_element({i * a, 0, 0}, r, mat, {i == 0 ? 0.0 : -v0, 0, 0});
   sim.set_bond_params({.modulus = e_b,
                        .stiffness_ratio = 2.5,
                        .radius_multiplier = 1.0,
                        .tensile_strength = 1e15,
                        .shear_strength = 1e15});
-  for (int i = 0; i + 1 < n; ++i) sim.add_bond(icedem::Index(i), icedem::Index(i + 1));
+  for (int i = 0; i + 1 < total; ++i) sim.add_bond(icedem::Index(i), icedem::Index(i + 1));
   sim.prescribe(0, true, true);
+  for (int i = n; i < total; ++i) sim.make_dormant(icedem::Index(i));
   if (viscous) sim.add_to_viscous_boundary(n - 1);
   sim.initialize();
+  const double big = 1e9;
+  // The feed, every 10 steps as the cone's feed probe does it (scenarios/level_ice_cone.hpp).
+  auto feed = [&] {
+    if (rear == Rear::fed_viscous) {
+      const V3 vb = sim.viscous_band_velocity();
+      sim.set_reservoir_velocity({vb.x, vb.y, 0});
+    }
+    sim.release({-big, -big, -big}, {x_feed, big, big});
+    if (rear == Rear::fed_viscous)
+      sim.set_viscous_band({x_feed - a, -big, -big}, {std::nextafter(x_feed, 0.0), big, big});
+  };
 
   Run out;
   out.mass = m;
@@ -80,6 +107,7 @@ Run impact(bool viscous) {
   int samples = 0;
   while (sim.time() < 6 * out.transit) {
     sim.step();
+    if (fed && sim.step_count() % 10 == 0) feed();
     if (sim.time() < 3 * out.transit) continue;
     const double f = sim.force(0).x;  // the bar's push on the wall sphere: -x
     out.wall_mean += -f;
@@ -90,13 +118,14 @@ Run impact(bool viscous) {
     ++samples;
   }
   out.wall_mean /= samples;
+  if (fed) out.reservoir_speed = -sim.velocity(icedem::Index(n)).x;
   return out;
 }
 
 }  // namespace
 
 TEST_CASE("viscous boundary: a bar hitting a wall carries Z v0 and comes to rest, as a semi-infinite bar does") {
-  const Run visc = impact(true);
+  const Run visc = impact(Rear::dashpot);
   const double z_v0 = std::sqrt(k * visc.mass) * v0;  // 7.4 N
   INFO("Z v0 = " << z_v0 << " N, L/c = " << visc.transit << " s");
   // The wall load after the wave has left through the boundary: its mean within 2 % (the
@@ -112,9 +141,99 @@ TEST_CASE("viscous boundary: a bar hitting a wall carries Z v0 and comes to rest
 
   // The same chain with a free far end reflects the wave: the chain moves again, and the wall
   // sees the load change sign (the bonded wall holds it back in tension).
-  const Run free_end = impact(false);
+  const Run free_end = impact(Rear::free_end);
   CHECK(free_end.kinetic_max > 0.5 * free_end.kinetic_0);
   CHECK(free_end.wall_min < 0);
+}
+
+TEST_CASE("viscous boundary: a fed bar stays semi-infinite, its reservoir bonded to it is a piston") {
+  const double z_v0 = std::sqrt(k * impact(Rear::dashpot).mass) * v0;
+  // The band in front of the feed line carries the dashpot; the reservoir's bonds wait: the wall
+  // load and the energy left are those of the semi-infinite bar (the test above, same bounds),
+  // and the reservoir has stopped with the band (the stopped bar's band is at rest: v_far - P/Z = 0).
+  const Run fed = impact(Rear::fed_viscous);
+  CHECK(fed.wall_mean == doctest::Approx(z_v0).epsilon(0.02));
+  CHECK(fed.wall_min > 0.9 * z_v0);
+  CHECK(fed.wall_max < 1.1 * z_v0);
+  CHECK(fed.kinetic_max < 0.02 * fed.kinetic_0);
+  CHECK(std::abs(fed.reservoir_speed) < 0.02 * v0);
+  // Bonded to its rigid reservoir, the bar is squeezed by a piston at v0: the load is Z v0 until
+  // 2 L/c, 2 Z v0 until 4 L/c, 3 Z v0 until 6 L/c (each reflection at the piston adds Z v0).
+  const Run rigid = impact(Rear::fed_rigid);
+  CHECK(rigid.wall_max > 2.5 * z_v0);
+  CHECK(rigid.reservoir_speed == v0);
+}
+
+TEST_CASE("viscous boundary: a reservoir's bond waits, and forms where the freed ice meets the domain") {
+  // A free sphere at rest, two dormant ones approaching it at u (bonded 0-1-2, spacing a). While
+  // sphere 1 is dormant, bond 0-1 carries nothing: sphere 0 stays at rest. Freed at t1, sphere 1
+  // is bonded where it is, a - u t1 from sphere 0: one step later bond 0-1 carries the closing of
+  // one step, u dt, not u t1 (had it kept its length at creation). Bond 1-2 waits on.
+  constexpr double u = 0.5;  // m/s
+  icedem::Settings<double> s;
+  s.gravity = {0, 0, 0};
+  s.bonds_form_at_release = true;
+  auto ice = icedem::contact::sea_ice();
+  ice.restitution = 1.0;
+  Sim sim(s);
+  const auto mat = sim.add_material(ice);
+  for (int i = 0; i < 3; ++i) sim.add_element({i * a, 0, 0}, r, mat, {i == 0 ? 0.0 : -u, 0, 0});
+  sim.set_bond_params({.modulus = e_b,
+                       .stiffness_ratio = 2.5,
+                       .radius_multiplier = 1.0,
+                       .tensile_strength = 1e15,
+                       .shear_strength = 1e15});
+  sim.add_bond(0, 1);
+  sim.add_bond(1, 2);
+  sim.make_dormant(1);
+  sim.make_dormant(2);
+  sim.initialize();
+  const double dt = sim.dt();
+  for (int q = 0; q < 200; ++q) sim.step();
+  CHECK(sim.position(0).x == 0.0);
+  CHECK(sim.velocity(0).x == 0.0);
+  const double t1 = sim.time();
+  const double big = 1e9;
+  sim.release({-big, -big, -big}, {1.5 * a, big, big});  // sphere 1 only
+  const double gap = sim.position(1).x - sim.position(0).x;
+  CHECK(gap == doctest::Approx(a - u * t1).epsilon(1e-12));
+  sim.step();
+  // The bond's normal force on sphere 0 after one step of closing at u (no force on sphere 1 at
+  // its release, so it moves u dt): k' u dt, k' = E_b pi R^2 / gap the axial spring of a bond
+  // of the new length (parallel_bond.hpp), within 1e-6.
+  const double k_new = e_b * pi * r * r / gap;
+  CHECK(-sim.force(0).x == doctest::Approx(k_new * u * dt).epsilon(1e-6));
+  CHECK(-sim.force(0).x < 1e-2 * k * u * t1);
+  CHECK(sim.force(2).x == 0.0);  // still dormant: its bond to sphere 1 waits
+}
+
+TEST_CASE("viscous boundary: a band moved onto less mass keeps its total impedance") {
+  // Simulation::set_viscous_band scales the dashpots by the band's mass at initialize() over its
+  // mass now: a band of two spheres moved onto one doubles that one's rate.
+  icedem::Settings<double> s;
+  s.gravity = {0, 0, 0};
+  s.boundary.rate_normal = 50;  // 1/s
+  s.boundary.rate_shear = 50;
+  s.boundary.velocity = {1, 0, 0};
+  auto ice = icedem::contact::sea_ice();
+  ice.restitution = 1.0;
+  Sim sim(s);
+  const auto mat = sim.add_material(ice);
+  for (int i = 0; i < 3; ++i) sim.add_element({i * 4 * r, 0, 0}, r, mat);  // apart: no contact
+  sim.add_to_viscous_boundary(0);
+  sim.add_to_viscous_boundary(1);
+  sim.initialize();
+  const double m = sim.mass(0), big = 1e9;
+  sim.set_viscous_band({6 * r, -big, -big}, {big, big, big});  // sphere 2 alone
+  sim.step();
+  // Rate x band mass = 50 x 2m at the start: on sphere 2 alone 100 m (v_far - v); after one
+  // step v < 1e-3 m/s, so within 1e-3 of 100 m.
+  CHECK(sim.force(2).x == doctest::Approx(100 * m).epsilon(1e-3));
+  CHECK(sim.force(0).x == 0.0);
+  CHECK(sim.force(1).x == 0.0);
+  CHECK(sim.viscous_band_velocity().x == sim.velocity(2).x);
+  // A box that the ice has left is refused (the band would vanish and its face with it).
+  CHECK_THROWS_AS(sim.set_viscous_band({big, big, big}, {big, big, big}), std::runtime_error);
 }
 
 TEST_CASE("viscous boundary: the dashpot pulls horizontally toward the far field and never vertically") {

@@ -45,6 +45,7 @@ struct Checkpoint {
     a.value("t_build", s.t_build_);
     a.value("current", s.settings_.water.current);
     a.value("boundary_velocity", s.settings_.boundary.velocity);
+    a.value("boundary_scale", s.settings_.boundary.scale);
     a.array("x", to_host(s.elements_.x));
     a.array("v", to_host(s.elements_.v));
     a.array("w", to_host(s.elements_.w));
@@ -126,6 +127,7 @@ struct Checkpoint {
     const auto t_build = a.value<T>("t_build");
     const auto current = a.value<V3>("current");
     const auto boundary_velocity = a.value<V3>("boundary_velocity");
+    const auto boundary_scale = a.value<T>("boundary_scale");
     // Read everything before touching the state: a bad file leaves the simulation as it was.
     auto x = a.array<V3>("x", n), v = a.array<V3>("v", n), w = a.array<V3>("w", n);
     std::vector<math::Quat<T>> q;
@@ -181,6 +183,8 @@ struct Checkpoint {
     if (!std::isfinite(boundary_velocity.x) || !std::isfinite(boundary_velocity.y) ||
         !std::isfinite(boundary_velocity.z))
       bad("its viscous boundary's far-field velocity is not finite");
+    if (!(boundary_scale > T(0) && std::isfinite(boundary_scale)))
+      bad("its viscous band's mass scale " + num(boundary_scale) + " is not in (0, inf)");
     // Every vector and scalar of the state must be a number: a NaN or inf would spread through
     // the neighbour search and the forces.
     auto finite = [](const auto& q) {
@@ -246,9 +250,10 @@ struct Checkpoint {
       if (poff[k] > poff[k + 1] || poffj[k] > poffj[k + 1] || woff[k] > woff[k + 1])
         bad("rows out of order at element " + std::to_string(k));
     // A flag may change only as release and retire change it: a dormant element may be freed,
-    // a free one retired.
+    // a free one retired; and a live one may join or leave the viscous band (set_viscous_band).
     for (std::int64_t k = 0; k < n; ++k) {
-      const unsigned char built = s.h_flags_[k], now = flags[k];
+      const unsigned char band = viscous_boundary;
+      const unsigned char built = s.h_flags_[k] & ~band, now = flags[k] & ~band;
       const bool same = now == built, freed = (built & dormant) && now == 0,
                  gone = !(built & dormant) && now == retired_flags;
       const bool freed_then_gone = (built & dormant) && now == retired_flags;
@@ -262,6 +267,7 @@ struct Checkpoint {
     s.t_build_ = t_build;
     s.settings_.water.current = current;
     s.settings_.boundary.velocity = boundary_velocity;
+    s.settings_.boundary.scale = boundary_scale;
     from_host(s.elements_.x, x);
     from_host(s.elements_.v, v);
     from_host(s.elements_.w, w);
@@ -347,6 +353,7 @@ struct Checkpoint {
     mix_value(vb.rate_normal);
     mix_value(vb.rate_shear);
     mix_v3(vb.normal);
+    if (s.settings_.bonds_form_at_release) mix_value(s.settings_.bonds_form_at_release);  // older files: false
     mix_all(s.elements_.water_cell);
     mix_all(s.pair_table_);  // every material pair's law constants (PairMaterial: scalars only)
     if constexpr (BondLaw::enabled) mix_value(s.bond_params_);  // ParallelBond::Params: scalars only

@@ -77,9 +77,10 @@ struct SetPrescribedVelocity {
   math::Vec3<T>* v;
   const unsigned char* flags;
   math::Vec3<T> value;
+  unsigned char only = fixed_translation;  // the flag an element must have: dormant = the reservoir alone
   ICEDEM_HD void operator()(Index i) const {
     const unsigned char fl = flags[i];
-    if (fl & fixed_translation) v[i] = fl & free_heave ? math::Vec3<T>{value.x, value.y, v[i].z} : value;
+    if (fl & only) v[i] = fl & free_heave ? math::Vec3<T>{value.x, value.y, v[i].z} : value;
   }
 };
 
@@ -203,11 +204,15 @@ struct BondPass {
   T dt;
   BondLaw law;
   Law contact_law;
+  bool form_at_release = false;  // Settings::bonds_form_at_release
 
   ICEDEM_HD void operator()(PairIndex b) const {
     const Index i = bonds.i[b], j = bonds.j[b];
     const unsigned char fi = e.flags[i], fj = e.flags[j];
     if ((fi & fj) & dormant) return;  // at rest in the rigid reservoir: its outputs stay zero
+    // Between the reservoir and the live ice: nothing until release forms it (FormAtRelease).
+    // Its outputs were never written: an element is dormant only from its start.
+    if (form_at_release && ((fi | fj) & dormant)) return;
     if ((fi | fj) & retired) {
       out.force[b] = {};
       out.torque_i[b] = {};
@@ -237,6 +242,37 @@ struct BondPass {
     element_contact<Shape>(e, i, j, bonds.history[b], materials, contact_law, dt, out, b);
   }
 };
+/// Whether centre p lies in the box [lo, hi].
+template <class T>
+ICEDEM_HD inline bool in_box(const math::Vec3<T>& p, const math::Vec3<T>& lo, const math::Vec3<T>& hi) {
+  return p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x <= hi.x && p.y <= hi.y && p.z <= hi.z;
+}
+
+/// Forms afresh (BondLaw::create at the current geometry) each intact bond from a live element
+/// to a dormant one that ReleaseInBox is about to free: with Settings::bonds_form_at_release
+/// such a bond has carried nothing while the reservoir moved, and the new ice freezes onto the
+/// domain where it meets it. A bond between two freed elements keeps its state: the reservoir
+/// moved them rigidly, their bond is still at rest. Run before ReleaseInBox.
+template <class BondLaw, class T>
+struct FormAtRelease {
+  const math::Vec3<T>* x;
+  const T* radius;
+  const unsigned char* flags;
+  const Index* bi;
+  const Index* bj;
+  typename BondLaw::State* state;
+  typename BondLaw::Params params;
+  math::Vec3<T> lo, hi;
+  ICEDEM_HD void operator()(PairIndex b) const {
+    const Index i = bi[b], j = bj[b];
+    const unsigned char fi = flags[i], fj = flags[j];
+    if (!((fi ^ fj) & dormant) || ((fi | fj) & retired)) return;  // not one dormant end and one live
+    const Index d = (fi & dormant) ? i : j;
+    if (!in_box(x[d], lo, hi) || state[b].mode != bonds::BreakMode::intact) return;
+    state[b] = BondLaw::create(params, x[i], x[j], radius[i], radius[j]);
+  }
+};
+
 /// Frees the dormant elements whose centres lie in [lo, hi]: they leave the reservoir at the
 /// velocity it drove them with.
 template <class T>
@@ -246,8 +282,21 @@ struct ReleaseInBox {
   math::Vec3<T> lo, hi;
   ICEDEM_HD void operator()(Index i) const {
     if (!(flags[i] & dormant)) return;
-    const math::Vec3<T> p = x[i];
-    if (p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x <= hi.x && p.y <= hi.y && p.z <= hi.z) flags[i] = 0;
+    if (in_box(x[i], lo, hi)) flags[i] = 0;
+  }
+};
+
+/// Makes the viscous band (Settings::boundary) the free elements whose centres lie in [lo, hi],
+/// and only those: a band fixed in space that the drifting ice passes through, as at a fed
+/// sheet's feed line. Prescribed, dormant and retired elements are left alone.
+template <class T>
+struct ViscousBandInBox {
+  const math::Vec3<T>* x;
+  unsigned char* flags;
+  math::Vec3<T> lo, hi;
+  ICEDEM_HD void operator()(Index i) const {
+    if (flags[i] & ~viscous_boundary) return;
+    flags[i] = in_box(x[i], lo, hi) ? viscous_boundary : 0;
   }
 };
 
@@ -259,8 +308,7 @@ struct RetireOutside {
   math::Vec3<T> lo, hi;
   ICEDEM_HD void operator()(Index i) const {
     if (flags[i] & (dormant | retired)) return;
-    const math::Vec3<T> p = e.x[i];
-    if (p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x <= hi.x && p.y <= hi.y && p.z <= hi.z) return;
+    if (in_box(e.x[i], lo, hi)) return;
     flags[i] = retired_flags;
     e.v[i] = {};
     e.w[i] = {};

@@ -213,6 +213,29 @@ struct AddWallLoads {
     return {a.force + b.force, a.moment + b.moment};
   }
 };
+/// Mass (kg) and momentum (kg m/s) of a set of elements.
+template <class T>
+struct Momentum {
+  math::Vec3<T> momentum{};
+  T mass = T(0);
+};
+/// Mass and momentum of one element of the viscous band (zero for the others).
+template <class T>
+struct BandMomentum {
+  const math::Vec3<T>* v;
+  const T* mass;
+  const unsigned char* flags;
+  ICEDEM_HD Momentum<T> operator()(Index k) const {
+    if (!(flags[k] & viscous_boundary)) return {};
+    return {v[k] * mass[k], mass[k]};
+  }
+};
+template <class T>
+struct AddMomenta {
+  ICEDEM_HD Momentum<T> operator()(const Momentum<T>& a, const Momentum<T>& b) const {
+    return {a.momentum + b.momentum, a.mass + b.mass};
+  }
+};
 struct Live {
   ICEDEM_HD bool operator()(unsigned char f) const { return !(f & (dormant | retired)); }
 };

@@ -27,13 +27,16 @@ struct ViscousBoundary {
   T rate_shear = T(0);                     ///< horizontal, across `normal`, 1/s
   math::Vec3<T> normal{T(1), T(0), T(0)};  ///< unit, horizontal (z = 0)
   math::Vec3<T> velocity{};                ///< the far field's, m/s: state, changed between steps
+  /// The band's mass at initialize() over its mass now: state, 1 until Simulation::
+  /// set_viscous_band moves the band, which keeps the face's total rho c A whatever mass lies in it.
+  T scale = T(1);
 
   /// The dashpot's force on an element of mass m (kg) at velocity v (m/s), N; z is never touched.
   ICEDEM_HD math::Vec3<T> force(T m, const math::Vec3<T>& v) const {
     const math::Vec3<T> dv{velocity.x - v.x, velocity.y - v.y, T(0)};
     const T along = dv.x * normal.x + dv.y * normal.y;
     const math::Vec3<T> dn{along * normal.x, along * normal.y, T(0)};
-    return (dn * rate_normal + (dv - dn) * rate_shear) * m;
+    return (dn * rate_normal + (dv - dn) * rate_shear) * (m * scale);
   }
 };
 
@@ -47,6 +50,12 @@ struct Settings {
   T local_damping = T(0);                       ///< Cundall local damping alpha, [0, 1)
   Water<T> water{};
   ViscousBoundary<T> boundary{};  ///< acts on the elements flagged viscous_boundary
+  /// How a bond between a dormant (reservoir) element and a live one acts. false: as any bond,
+  /// so the rigid reservoir holds the domain's rear in every direction. true: it carries nothing
+  /// until release() frees its dormant end, and is formed then at that moment's geometry (new
+  /// ice freezing onto the domain's rear face, which only the viscous boundary drives: a fed
+  /// sheet whose rear is a transmitting face, not a clamp).
+  bool bonds_form_at_release = false;
 };
 
 /// Throws std::invalid_argument naming the first setting outside its allowed range.

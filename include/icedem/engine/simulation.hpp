@@ -95,8 +95,21 @@ class Simulation : public SimulationQueries<P> {
 
   /// Frees the dormant elements whose centres lie in the box [lo, hi] (m): they go on at the
   /// velocity the reservoir drove them with, under their forces from the next step on.
+  /// With Settings::bonds_form_at_release, the bonds from the freed elements to live ice are
+  /// formed then, at the current geometry.
   void release(const V3& lo, const V3& hi) {
     require_initialized();
+    if constexpr (BondLaw::enabled)
+      if (settings_.bonds_form_at_release)
+        launch(bonds_.size(), detail::FormAtRelease<BondLaw, T>{.x = detail::raw(elements_.x),
+                                                                .radius = detail::raw(elements_.radius),
+                                                                .flags = detail::raw(elements_.flags),
+                                                                .bi = detail::raw(bonds_.i),
+                                                                .bj = detail::raw(bonds_.j),
+                                                                .state = detail::raw(bonds_.state),
+                                                                .params = bond_params_,
+                                                                .lo = lo,
+                                                                .hi = hi});
     launch(n_, detail::ReleaseInBox<T>{
                    .x = detail::raw(elements_.x), .flags = detail::raw(elements_.flags), .lo = lo, .hi = hi});
     moved_[0] = 1u;  // new lists at the next step: the freed elements get their wall rows
@@ -108,6 +121,37 @@ class Simulation : public SimulationQueries<P> {
     launch(n_,
            detail::RetireOutside<T>{.e = elements_.view(), .flags = detail::raw(elements_.flags), .lo = lo, .hi = hi});
     moved_[0] = 1u;
+  }
+  /// Makes the viscous boundary's band (Settings::boundary) the free elements whose centres lie
+  /// in the box [lo, hi] (m), and only those: a band fixed in space that the ice drifts through,
+  /// at a fed sheet's feed line. Prescribed, dormant and retired elements are left alone.
+  /// The band's dashpots are scaled by its mass at initialize() over its mass now, so that the
+  /// face's total impedance (rate x band mass) stays what the settings gave. Throws
+  /// std::logic_error when the band was empty at initialize(), std::runtime_error when the box
+  /// holds no free element or the scaled rate breaks the time step's limit (rate x dt <= 0.5).
+  void set_viscous_band(const V3& lo, const V3& hi) {
+    require_initialized();
+    if (!(band_mass0_ > T(0)))
+      throw std::logic_error("set_viscous_band: no element was in the viscous boundary at initialize()");
+    launch(n_, detail::ViscousBandInBox<T>{
+                   .x = detail::raw(elements_.x), .flags = detail::raw(elements_.flags), .lo = lo, .hi = hi});
+    const T m = band_momentum().mass;
+    if (!(m > T(0)))
+      throw std::runtime_error("set_viscous_band: no free element lies in the band's box; the ice has left it");
+    auto& b = settings_.boundary;
+    const T scale = band_mass0_ / m, rate = b.rate_normal > b.rate_shear ? b.rate_normal : b.rate_shear;
+    if (rate * scale * dt_ > T(0.5))
+      throw std::runtime_error("set_viscous_band: the band holds " + std::to_string(double(m)) + " kg against " +
+                               std::to_string(double(band_mass0_)) +
+                               " kg at the start, and its dashpots would break the time step's limit (rate x dt <= "
+                               "0.5): make the band deeper");
+    b.scale = scale;
+  }
+  /// The mass-weighted mean velocity of the viscous band, m/s (zero for an empty band):
+  /// deterministic, the same on every backend.
+  V3 viscous_band_velocity() const {
+    const auto m = band_momentum();
+    return m.mass > T(0) ? m.momentum / m.mass : V3{};
   }
   /// Elements that are neither dormant nor retired.
   Index live_count() const {
@@ -126,6 +170,14 @@ class Simulation : public SimulationQueries<P> {
     }
     launch(n_, detail::SetPrescribedVelocity<T>{
                    .v = detail::raw(elements_.v), .flags = detail::raw(elements_.flags), .value = velocity});
+  }
+  /// Sets the velocity of the dormant reservoir alone, m/s (other prescribed elements keep theirs).
+  void set_reservoir_velocity(const V3& velocity) {
+    require_initialized();
+    launch(n_, detail::SetPrescribedVelocity<T>{.v = detail::raw(elements_.v),
+                                                .flags = detail::raw(elements_.flags),
+                                                .value = velocity,
+                                                .only = detail::dormant});
   }
   /// Changes the water current, m/s, from the next step on (a current that builds up).
   void set_water_current(const V3& current) { settings_.water.current = current; }
@@ -200,6 +252,7 @@ class Simulation : public SimulationQueries<P> {
 
     upload_bonds();
     upload_walls();
+    band_mass0_ = band_momentum().mass;
     built_ = true;
     rebuild();
     // Forces at t = 0 for the first half-kick; dt = 0 leaves velocities and histories alone.
@@ -250,8 +303,8 @@ class Simulation : public SimulationQueries<P> {
   using Base::settings_, Base::n_, Base::r_max_, Base::dt_, Base::dt_critical_, Base::dt_limit_, Base::time_,
       Base::t_build_, Base::step_, Base::rebuilds_, Base::elements_, Base::h_geometry_, Base::h_q_,
       Base::geometry_rows_, Base::moved_, Base::pair_table_, Base::n_materials_, Base::cells_, Base::contacts_,
-      Base::geometry_, Base::h_table_, Base::table_, Base::bonds_, Base::walls_, Base::box_scratch_,
-      Base::require_initialized;
+      Base::geometry_, Base::h_table_, Base::table_, Base::bonds_, Base::walls_, Base::box_scratch_, Base::band_mass0_,
+      Base::band_momentum, Base::require_initialized;
 
   template <class F>
   static void launch(std::size_t n, const F& f) {
@@ -552,15 +605,17 @@ class Simulation : public SimulationQueries<P> {
                                                                 .table = table_view(),
                                                                 .status = detail::raw(contacts_.status)});
     if constexpr (BondLaw::enabled) {
-      launch(bonds_.size(), detail::BondPass<BondLaw, Shape, Law, T>{.e = ev,
-                                                                     .bonds = bonds_.view(),
-                                                                     .params = bond_params_,
-                                                                     .materials = materials,
-                                                                     .out = bonds_.out.view(),
-                                                                     .step = static_cast<std::uint32_t>(step_ + 1),
-                                                                     .dt = dt,
-                                                                     .law = BondLaw{},
-                                                                     .contact_law = Law{}});
+      launch(bonds_.size(),
+             detail::BondPass<BondLaw, Shape, Law, T>{.e = ev,
+                                                      .bonds = bonds_.view(),
+                                                      .params = bond_params_,
+                                                      .materials = materials,
+                                                      .out = bonds_.out.view(),
+                                                      .step = static_cast<std::uint32_t>(step_ + 1),
+                                                      .dt = dt,
+                                                      .law = BondLaw{},
+                                                      .contact_law = Law{},
+                                                      .form_at_release = settings_.bonds_form_at_release});
     }
     if (!wall_info_.empty()) {
       launch(n_, detail::WallPass<Shape, Law, T>{.e = ev,

@@ -71,8 +71,10 @@ struct LevelIceCone {
     /// Ice behind the domain fed into it as the front is consumed, m; 0 = none: the sheet's
     /// last two rows (4 radii) are its drive.
     double feed_length = 0.0;
-    /// Without feed, how the last two rows (4 radii) drive the sheet:
-    /// 0 = rigid, moved at the drift speed;
+    /// How the sheet is driven at its rear (without feed, its last two rows, 4 radii; with feed,
+    /// the reservoir behind the feed line):
+    /// 0 = rigid, moved at the drift speed (with feed: the reservoir, bonded to the domain's ice,
+    ///     holds its rear in every direction);
     /// 1 = pushed horizontally, free to heave: every driven sphere keeps its prescribed
     ///     horizontal velocity, so the band heaves but cannot pitch (its top and bottom would have
     ///     to move apart in x), a guided edge that holds the slope; each sphere spins freely;
@@ -80,7 +82,11 @@ struct LevelIceCone {
     ///     transmitting boundary (engine/settings.hpp ViscousBoundary, Lysmer & Kuhlemeyer 1969)
     ///     with the sheet's in-plane P- and S-wave impedances: the ice beyond the domain, drifting
     ///     at the drift speed, pushes through a face that is free to heave and to pitch, and the
-    ///     waves the cone sends back leave through it.
+    ///     waves the cone sends back leave through it. With feed the band is the first 4 radii
+    ///     in front of the feed line, fixed in space as the ice drifts through it; the reservoir's
+    ///     bonds to the domain carry nothing until its ice crosses the feed line and freezes on
+    ///     (Settings::bonds_form_at_release), and the reservoir follows the band's mean velocity,
+    ///     so that it neither pushes the domain nor opens a gap behind it.
     int drive = 2;
     /// Ice that has drifted this far past the cone axis leaves the domain, m; 0 = it stays.
     double sink_distance = 0.0;
@@ -111,8 +117,8 @@ struct LevelIceCone {
       v("feed_length", feed_length, "m", io::at_least(0.0),
         "ice behind the domain fed in as the front is consumed (0 = none)");
       v("drive", drive, "-", io::at_least(0).upto(2),
-        "without feed, the rear rows: 0 = rigid, 1 = pushed horizontally, free to heave (not to pitch), "
-        "2 = viscous boundary (dashpots toward the drift, free to heave and pitch)");
+        "the rear (the last rows, or with feed the reservoir): 0 = rigid, 1 = pushed horizontally, free to heave "
+        "(not to pitch; not with feed), 2 = viscous boundary (dashpots toward the drift, free to heave and pitch)");
       v("sink_distance", sink_distance, "m", io::at_least(0.0),
         "ice this far past the cone axis leaves the domain (0 = never)");
       v("confined", confined, "-", io::at_least(0).upto(1), "1 = frictionless side walls, 0 = free sides");
@@ -160,10 +166,10 @@ struct LevelIceCone {
       if (travel >= p.feed_length - 4 * p.radius)
         io::refuse("feed_length = ", p.feed_length, " m cannot keep up with the drift: the ice drifts ", travel,
                    " m by t_end; allowed range (", travel + 4 * p.radius, ", inf) m, or 0 for no feed");
-      if (p.drive != 0)
-        io::refuse(
-            "drive = ", std::to_string(p.drive), " with feed_length = ", p.feed_length,
-            " m: a fed sheet is driven by its rigid reservoir; allowed: drive = 0 with feed, or feed_length = 0");
+      if (p.drive == 1)
+        io::refuse("drive = 1 with feed_length = ", p.feed_length,
+                   " m: a fed sheet is driven by its reservoir, rigid or through a viscous face; allowed: drive = 0 "
+                   "or 2 with feed, or feed_length = 0");
     } else {
       // The two driven rear rows (4 radii) must not reach the cone face.
       const double reach = p.sheet_length - 4 * p.radius + p.gap;
@@ -237,6 +243,16 @@ struct LevelIceCone {
     return m;
   }
 
+  /// The viscous band of drive = 2 (world x, m): without feed the sheet's last two rows (4 radii)
+  /// as they lie at the start, with feed the 4 radii in front of the feed line at all times.
+  struct Band {
+    double lo = 0, hi = 0;
+  };
+  static Band viscous_band(const Params& p, const Layout& l) {
+    if (p.feed_length > 0) return {l.feed, l.feed + 4 * p.radius};
+    return {-std::numeric_limits<double>::infinity(), l.feed + 4 * p.radius};
+  }
+
   /// Builds the floating sheet and its reservoir, their bonds, the cone, the side walls and the water.
   template <class Config>
   static Simulation<Config> build(const Params& p) {
@@ -264,11 +280,19 @@ struct LevelIceCone {
     }
     // The current moves with the sheet, so undisturbed ice feels no drag (drifting sheet).
     s.water.current = {drift_speed_at(p, 0), 0, 0};
-    // The drive: the reservoir behind the feed line, or without feed the last two rows.
-    const double drive_to = p.feed_length > 0 ? l.feed : l.feed + 4 * p.radius;
+    // The drive: the reservoir behind the feed line, or without feed the last two rows; the
+    // viscous band: those rows, or with feed the first two rows in front of the feed line.
+    const bool fed = p.feed_length > 0;
+    const double drive_to = fed ? l.feed : l.feed + 4 * p.radius;
+    const Band band = viscous_band(p, l);
+    auto in_band = [&](std::size_t k) {
+      const double x = sheet.packing.x[k].x;
+      return x >= band.lo && x < band.hi;
+    };
     if (p.drive == 2) {
-      s.boundary = level_ice::viscous_rear<T>(p, sheet, drive_to, p.sheet_width);
+      s.boundary = level_ice::viscous_band<T>(p, sheet, in_band, p.sheet_width, {1, 0, 0});
       s.boundary.velocity = {T(drift_speed_at(p, 0)), 0, 0};
+      s.bonds_form_at_release = fed;
     }
     Simulation<Config> sim(s);
     const unsigned m_ice = sim.add_material(level_ice::material(p, sheet));
@@ -279,14 +303,13 @@ struct LevelIceCone {
 
     const Index first = add_floating_sheet(sim, sheet, m_ice, {drift_speed_at(p, 0), 0, 0});
     for (std::size_t k = 0; k < sheet.packing.size(); ++k) {
-      if (!(sheet.packing.x[k].x < drive_to)) continue;
       const Index i = first + static_cast<Index>(k);
-      if (p.drive == 2)
-        sim.add_to_viscous_boundary(i);
-      else if (p.drive == 1)
-        sim.prescribe(i, true, false, true);
-      else
+      if (fed && sheet.packing.x[k].x < drive_to)
         sim.make_dormant(i);
+      else if (p.drive == 2 && in_band(k))
+        sim.add_to_viscous_boundary(i);
+      else if (!fed && sheet.packing.x[k].x < drive_to)
+        p.drive == 1 ? sim.prescribe(i, true, false, true) : sim.make_dormant(i);
     }
     level_ice::bond(sim, p, sheet);
     sim.add_wall(cone_mesh(p), m_steel);
@@ -593,21 +616,33 @@ struct LevelIceCone {
     for (const auto& row : kept_loads) note_load(row);
     const double dt = double(sim.dt());
     const T big = std::numeric_limits<T>::max();
+    const bool viscous_feed = p.feed_length > 0 && p.drive == 2;
+    const Band band = viscous_band(p, l);
     // The driven reservoir and the current follow the ramp; the ice between is pushed.
     probes::BeforeEachStep drive{[&](Sim& s) {
       if (p.ramp_time > 0 && double(s.time()) < p.ramp_time) {
         const double v = drift_speed_at(p, double(s.time()) + dt);
-        s.set_prescribed_velocity({T(v), 0, 0});
+        if (!viscous_feed) s.set_prescribed_velocity({T(v), 0, 0});
         s.set_water_current({T(v), 0, 0});
         s.set_boundary_velocity({T(v), 0, 0});
       }
     }};
     // The reservoir's ice that has crossed the feed line joins the domain; ice that has drifted
     // past the sink leaves it.
-    probes::Every feed{p.sample_every, [&](Sim& s, const RunClock&) {
-                         if (p.feed_length > 0) s.release({T(l.feed), -big, -big}, {big, big, big});
-                         if (p.sink_distance > 0) s.retire_outside({-big, -big, -big}, {T(p.sink_distance), big, big});
-                       }};
+    // With a viscous rear (drive = 2) the reservoir first takes the band's mean velocity, so the
+    // ice it frees goes on as the domain's rear does; the band is then the first rows in front
+    // of the feed line again.
+    probes::Every feed{
+        p.sample_every, [&](Sim& s, const RunClock&) {
+          if (viscous_feed) {
+            const auto vb = s.viscous_band_velocity();
+            s.set_reservoir_velocity({vb.x, vb.y, T(0)});
+          }
+          if (p.feed_length > 0) s.release({T(l.feed), -big, -big}, {big, big, big});
+          if (viscous_feed)
+            s.set_viscous_band({T(band.lo), -big, -big}, {std::nextafter(T(band.hi), T(band.lo)), big, big});
+          if (p.sink_distance > 0) s.retire_outside({-big, -big, -big}, {T(p.sink_distance), big, big});
+        }};
     probes::BreakLog break_probe{p.sample_every, [&](const auto& b) {
                                    record_break({double(b.time), double(b.point.x), double(b.point.y),
                                                  double(b.point.z), double(int(b.mode)), double(b.i), double(b.j)});
