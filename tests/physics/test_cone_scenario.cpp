@@ -64,8 +64,8 @@ TEST_CASE("cone scenario: a feed, bands and a sink that cannot work are refused 
   CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("feed_length"), io::ParameterError);
   p = small("icedem_cone_bad_feed");
   p.feed_length = 0.3;
-  p.drive = 2;  // the default
-  CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("drive = 2 with feed_length"), io::ParameterError);
+  p.drive = 1;  // rows free to heave: a reservoir has none
+  CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("drive = 1 with feed_length"), io::ParameterError);
   p = small("icedem_cone_bad_sponge");
   p.sponge_width = 0.2;  // both side bands would cover the 0.4 m wide sheet
   CHECK_THROWS_WITH_AS(Cone::build<Config>(p), doctest::Contains("sponge_width"), io::ParameterError);
@@ -108,26 +108,39 @@ TEST_CASE("cone scenario: run times with no record, no frame, too many steps or 
 }
 
 TEST_CASE("cone scenario: a fed sheet takes its reservoir's ice into the domain as it drifts") {
-  auto p = small("icedem_cone_fed");
-  p.feed_length = 0.3;
-  p.drive = 0;  // the reservoir drives
-  p.sink_distance = 0.2;
-  p.sponge_width = 0.05;
-  std::filesystem::remove_all(p.output_dir);
-  auto sim = Cone::build<Config>(p);
-  const Index live0 = sim.live_count();
-  CHECK(live0 < sim.size());  // the reservoir lies behind the feed line, dormant
-  std::ostringstream log;
-  const auto s = Cone::run(sim, p, log);
-  // The ice drifted 0.0625 m: about 0.0625 / 0.3 of the reservoir's elements crossed the feed
-  // line (a few left past the sink).
-  const double reservoir = double(sim.size() - live0);
-  const double fed = double(sim.live_count()) - double(live0);
-  MESSAGE(live0 << " live of " << sim.size() << " at the start; " << fed << " fed in");
-  CHECK(fed > 0.5 * reservoir * 0.0625 / 0.3);
-  CHECK(fed < 1.5 * reservoir * 0.0625 / 0.3);
-  CHECK(s.broken > 0);
-  CHECK(s.fx.mean > 0);
+  // drive = 0: the rigid reservoir, bonded to the domain, drives it; drive = 2: the viscous face
+  // in front of the feed line drives it, the reservoir following the band.
+  for (const int drive : {0, 2}) {
+    CAPTURE(drive);
+    auto p = small("icedem_cone_fed" + std::to_string(drive));
+    p.feed_length = 0.3;
+    p.drive = drive;
+    p.sink_distance = 0.2;
+    p.sponge_width = 0.05;
+    std::filesystem::remove_all(p.output_dir);
+    auto sim = Cone::build<Config>(p);
+    const Index live0 = sim.live_count();
+    CHECK(live0 < sim.size());  // the reservoir lies behind the feed line, dormant
+    std::ostringstream log;
+    const auto s = Cone::run(sim, p, log);
+    // The ice drifted 0.0625 m: about 0.0625 / 0.3 of the reservoir's elements crossed the feed
+    // line (a few left past the sink).
+    const double reservoir = double(sim.size() - live0);
+    const double fed = double(sim.live_count()) - double(live0);
+    MESSAGE(live0 << " live of " << sim.size() << " at the start; " << fed << " fed in");
+    CHECK(fed > 0.5 * reservoir * 0.0625 / 0.3);
+    CHECK(fed < 1.5 * reservoir * 0.0625 / 0.3);
+    CHECK(s.broken > 0);
+    CHECK(s.fx.mean > 0);
+    // The reservoir moves at the drift speed (rigid) or with the band, which lags the far field
+    // by the push over the face's impedance, P / (rho_i c_p h W): a few per cent here.
+    Index rear = 0;  // the reservoir's rear-most element, still dormant
+    for (Index i = 0; i < sim.size(); ++i)
+      if (sim.position(i).x < sim.position(rear).x) rear = i;
+    const double v_res = sim.velocity(rear).x;
+    if (drive == 0) CHECK(v_res == p.drift_speed);
+    if (drive == 2) CHECK(v_res == doctest::Approx(p.drift_speed).epsilon(0.1));
+  }
 }
 
 TEST_CASE("cone scenario: a small run breaks bonds, pushes the cone along the drift, and repeats bit for bit") {
