@@ -98,6 +98,8 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
   V3 torque(Index i) const { return elements_.t[i]; }
   /// Orientation of element i, body to world (oriented shapes).
   math::Quat<T> orientation(Index i) const requires(Shape::oriented) { return elements_.q[i]; }
+  /// Every element's orientation, body to world, copied to the host once (oriented shapes).
+  std::vector<math::Quat<T>> orientations() const requires(Shape::oriented) { return detail::to_host(elements_.q); }
   T mass(Index i) const { return elements_.mass[i]; }
 
   /// Current contact candidate pairs (i < j, within ri + rj + skin at the last rebuild, no bond

@@ -230,6 +230,14 @@ class Simulation : public SimulationQueries<P> {
     for (std::uint64_t s = 0; s < steps; ++s) step();
   }
 
+  // ---- the shape's geometry (host copies: writers, tests) ------------------------------------
+
+  /// The shape table as built, on the host (a DilatedPolyhedron's cores: TableView::core(c) in
+  /// the body frame, m; radius[c], the dilation r, m); shapes::NoTable for a shape without one.
+  TableView shape_table() const { return host_table_view(); }
+  /// Element k's geometry row as the shape reads it (a polyhedron's: its core's entry; a sphere's: its radius, m).
+  Geometry element_geometry(Index k) const { return shape_row(k); }
+
   // ---- checkpoints (engine/checkpoint.hpp) --------------------------------------------------
 
   /// Writes everything a step reads before it writes it, so that a simulation built the same

@@ -328,6 +328,50 @@ inline void write_mesh_vtp(const std::filesystem::path& path, const geometry::Tr
   });
 }
 
+/// Writes polygons of any number of corners as poly data (.vtp), in VTK's own layout: polygon k
+/// has the corners connectivity[offsets[k - 1]], ..., connectivity[offsets[k] - 1] (offsets[-1]
+/// = 0), each an index of `points` (m), in the order that makes its normal point outward by the
+/// right-hand rule; one value of each cell field per polygon, of each point field per point.
+/// Throws std::invalid_argument for offsets that do not rise to connectivity.size() in steps of
+/// >= 3 corners, an index past the points, or a field of the wrong length.
+inline void write_polygons_vtp(const std::filesystem::path& path, const std::vector<math::Vec3<double>>& points,
+                               const std::vector<Index>& connectivity, const std::vector<Index>& offsets,
+                               const std::vector<CellField>& cell_fields = {},
+                               const std::vector<PointField>& point_fields = {}, VtkEncoding enc = VtkEncoding::ascii) {
+  std::size_t begin = 0;
+  for (std::size_t k = 0; k < offsets.size(); ++k) {
+    if (!(offsets[k] >= begin + 3 && offsets[k] <= connectivity.size()))
+      throw std::invalid_argument("VTK " + path.string() + ": polygon " + std::to_string(k) + " ends at offset " +
+                                  std::to_string(offsets[k]) + " after " + std::to_string(begin) +
+                                  " (at least 3 corners, at most " + std::to_string(connectivity.size()) + ")");
+    begin = offsets[k];
+  }
+  if (begin != connectivity.size())
+    throw std::invalid_argument("VTK " + path.string() + ": the polygons use " + std::to_string(begin) + " of " +
+                                std::to_string(connectivity.size()) + " connectivity entries");
+  for (std::size_t c = 0; c < connectivity.size(); ++c)
+    if (connectivity[c] >= points.size())
+      throw std::invalid_argument("VTK " + path.string() + ": connectivity entry " + std::to_string(c) +
+                                  " refers to point " + std::to_string(connectivity[c]) + " of " +
+                                  std::to_string(points.size()));
+  detail::check_fields(path, cell_fields, offsets.size(), "cell");
+  detail::check_fields(path, point_fields, points.size(), "point");
+  detail::write_atomically(path, [&](std::ostream& os) {
+    detail::write_file_header(os, "PolyData");
+    os << "  <PolyData>\n    <Piece NumberOfPoints=\"" << points.size()
+       << "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" << offsets.size()
+       << "\">\n";
+    detail::write_fields(os, "PointData", point_fields, enc);
+    detail::write_fields(os, "CellData", cell_fields, enc);
+    detail::write_points(os, points, enc);
+    os << "      <Polys>\n";
+    detail::write_data_array(os, "connectivity", 1, std::vector<std::int64_t>(connectivity.begin(), connectivity.end()),
+                             enc);
+    detail::write_data_array(os, "offsets", 1, std::vector<std::int64_t>(offsets.begin(), offsets.end()), enc);
+    os << "      </Polys>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  });
+}
+
 /// One frame of a time series: simulated time (s) and file path relative to the .pvd.
 struct PvdEntry {
   double time;       ///< simulated time, s
