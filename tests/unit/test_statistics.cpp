@@ -185,3 +185,40 @@ TEST_CASE("quantile: Hyndman-Fan definition 7 on values known by hand") {
   CHECK_THROWS_AS(quantile({}, 0.5), std::invalid_argument);
   CHECK_THROWS_AS(quantile(x, 1.5), std::invalid_argument);
 }
+
+TEST_CASE("offset_power_fit: R = a + b v^2 and R = a + c v of the ship study's speed laws") {
+  using icedem::analysis::offset_power_fit;
+  // The study's design, 4 speeds x 2 seeds, on R = 1.5 + 10 v^2 N exactly: a and b come back to
+  // rounding (1e-12), R^2 = 1; the straight line a + c v fits the same points worse.
+  const std::vector<double> v{0.3, 0.3, 0.4, 0.4, 0.5, 0.5, 0.7, 0.7};
+  std::vector<double> r;
+  for (double s : v) r.push_back(1.5 + 10 * s * s);
+  const auto q = offset_power_fit(v, r, 2);
+  CHECK(std::abs(q.offset / 1.5 - 1) < 1e-12);
+  CHECK(std::abs(q.coefficient / 10 - 1) < 1e-12);
+  CHECK(q.exponent == 2);
+  CHECK(std::abs(q.r2 - 1) < 1e-12);
+  const auto l = offset_power_fit(v, r, 1);
+  CHECK(l.r2 < q.r2);
+  CHECK(l.r2 > 0.95);  // nearly straight over 0.3-0.7 m/s
+  // A line's data give the line: R = 2 + 3 v.
+  std::vector<double> line;
+  for (double s : v) line.push_back(2 + 3 * s);
+  const auto c = offset_power_fit(v, line, 1);
+  CHECK(std::abs(c.offset / 2 - 1) < 1e-12);
+  CHECK(std::abs(c.coefficient / 3 - 1) < 1e-12);
+  CHECK(std::abs(c.r2 - 1) < 1e-12);
+  // By hand: (0, 1), (1, 2), (2, 5) lie on 1 + v^2; the line of least squares through them is
+  // 2/3 + 2 v, residuals 1/3, -2/3, 1/3: SS_res = 2/3 of SS_tot = 26/3, R^2 = 12/13.
+  const auto h2 = offset_power_fit({0, 1, 2}, {1, 2, 5}, 2);
+  CHECK(h2.offset == doctest::Approx(1).epsilon(1e-14));
+  CHECK(h2.coefficient == doctest::Approx(1).epsilon(1e-14));
+  const auto h1 = offset_power_fit({0, 1, 2}, {1, 2, 5}, 1);
+  CHECK(h1.offset == doctest::Approx(2.0 / 3).epsilon(1e-14));
+  CHECK(h1.coefficient == doctest::Approx(2).epsilon(1e-14));
+  CHECK(h1.r2 == doctest::Approx(12.0 / 13).epsilon(1e-14));
+  // Refused, naming what is wrong.
+  CHECK_THROWS_WITH_AS(offset_power_fit({-1, 1}, {1, 2}, 2), doctest::Contains("x[0]"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(offset_power_fit({1, 2}, {1, 2}, 0), doctest::Contains("exponent"), std::invalid_argument);
+  CHECK_THROWS_AS(offset_power_fit({1, 1}, {1, 2}, 2), std::invalid_argument);
+}

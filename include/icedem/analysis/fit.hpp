@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Host-only ordinary least-squares straight-line fit (e.g. strength against relative particle size)
-// and the power law y = a x^n fitted as a line in log-log (e.g. a mean ice load against speed).
+// Host-only ordinary least-squares straight-line fit (e.g. strength against relative particle size),
+// the power law y = a x^n fitted as a line in log-log (e.g. a mean ice load against speed) and the
+// law y = a + b x^n of a given n (a ship's resistance in broken ice: a + b v^2 against a + c v).
 #pragma once
 
 #include <cmath>
@@ -111,6 +112,46 @@ inline PowerLawFit power_law_fit(const std::vector<double>& x, const std::vector
   const double dof = static_cast<double>(lx.size()) - 2.0;
   const double se = dof > 0 ? std::sqrt(ss_res / dof / sxx) : std::numeric_limits<double>::quiet_NaN();
   return {std::exp(line.intercept), line.slope, line.r2, se};
+}
+
+/// Result of fitting y = a + b x^n, n given, by least squares on y.
+struct OffsetPowerFit {
+  /// a: y at x = 0, in the unit of y.
+  double offset = 0.0;
+  /// b, in (unit of y) / (unit of x)^n.
+  double coefficient = 0.0;
+  /// n, dimensionless (given, not fitted).
+  double exponent = 0.0;
+  /// Coefficient of determination 1 - SS_res / SS_tot of y itself (not of its logs), dimensionless:
+  /// laws of other n fitted to the same points compare by it.
+  double r2 = 0.0;
+};
+
+/// The law y = a + b x^n of a given exponent n through the points (x_i, y_i), every x_i finite
+/// and >= 0: the ordinary least-squares line of y on x^n (linear_fit), which minimises the
+/// absolute residuals of y; a and b are linear in y, so data on such a law give them back to
+/// rounding. A ship's mean resistance in broken ice is fitted as R = a + b v^2 (n = 2: the inertia
+/// of the floes pushed aside, source paper sec. 3.2 and Fig. 14) beside R = a + c v (n = 1).
+/// Throws std::invalid_argument naming the first x_i that is not finite and >= 0, an n that is
+/// not finite and > 0, and as linear_fit for sizes that differ, fewer than 2 points or all x equal.
+inline OffsetPowerFit offset_power_fit(const std::vector<double>& x, const std::vector<double>& y, double n) {
+  if (!(std::isfinite(n) && n > 0.0)) {
+    std::ostringstream msg;
+    msg << "offset_power_fit: exponent n = " << n << " must be finite and > 0";
+    throw std::invalid_argument(msg.str());
+  }
+  std::vector<double> xn;
+  xn.reserve(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!(std::isfinite(x[i]) && x[i] >= 0.0)) {
+      std::ostringstream msg;
+      msg << "offset_power_fit: x[" << i << "] = " << x[i] << " must be finite and >= 0";
+      throw std::invalid_argument(msg.str());
+    }
+    xn.push_back(n == 1.0 ? x[i] : (n == 2.0 ? x[i] * x[i] : std::pow(x[i], n)));
+  }
+  const auto line = linear_fit(xn, y);
+  return {line.intercept, line.slope, n, line.r2};
 }
 
 }  // namespace icedem::analysis
