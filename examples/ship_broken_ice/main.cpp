@@ -21,7 +21,10 @@ int main(int argc, char** argv) try {
                             [&](std::ostream& os) { examples::print_ship_broken_summary(os, s, p); });
   examples::plot_ship_broken(p.output_dir, s);
   examples::print_ship_broken_summary(std::cout, s, p);
-  std::cout << "outputs in " << p.output_dir << ": loads.csv, summary.txt, params.cfg, resistance.png\n";
+  std::cout << "outputs in " << p.output_dir << ": loads.csv, summary.txt, params.cfg, resistance.png"
+            << (p.checkpoint_every > 0 || p.wall_limit > 0 ? ", checkpoint.bin" : "")
+            << (p.frame_every > 0 ? ", vtk/*.pvd" : "") << '\n';
+  if (s.stopped_at > 0) return 0;  // a part of a longer run: judged when it is complete
   return examples::ship_broken_ok(s) ? 0 : 1;
 } catch (const std::exception& e) {
   std::cerr << "error: " << e.what() << '\n';

@@ -37,6 +37,9 @@ inline void print_ship_broken_summary(std::ostream& os, const scenarios::ShipBro
       p.ice_density * p.thickness * p.concentration, p.thickness, p.floe_size, p.speed, s.first_contact,
       s.first_contact_travel, s.dt, static_cast<unsigned long long>(s.steps), s.wall_s, s.simulated_s);
   os << b;
+  if (s.stopped_at > 0)
+    os << "stopped by wall_limit at t = " << s.stopped_at
+       << " s; checkpoint saved, resume=1 (same parameters, same output_dir) continues\n";
 }
 
 /// resistance.png beside loads.csv: resistance and vertical force against travel, the steady

@@ -2,7 +2,7 @@
 // Ship in broken ice (scenarios/ship_broken_ice.hpp): bad input refused before work, naming the
 // parameter; a CI-sized transit feels exactly no load before its hull reaches the first floe
 // (the time predicted from the geometry), is resisted on average once in the ice, and repeats
-// bit for bit (on OpenMP as on Serial).
+// bit for bit (on OpenMP as on Serial), also when cut by checkpoints and resumed.
 #include "support/ci_ship.hpp"
 #include "support/doctest_config.hpp"
 
@@ -14,6 +14,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "icedem/icedem.hpp"
@@ -114,6 +115,18 @@ TEST_CASE("ship in broken ice: bad input is refused before any work, naming the 
       p, [](auto& q) { q.sample_every = 5; }, "sample_every");
   refuses(
       p, [](auto& q) { q.hull.stl = "/nonexistent/hull.stl"; }, "hull.stl");
+  refuses(
+      p, [](auto& q) { q.checkpoint_every = -1; }, "checkpoint_every");
+  refuses(
+      p, [](auto& q) { q.wall_limit = -1; }, "wall_limit");
+  refuses(
+      p, [](auto& q) { q.resume = 2; }, "resume");
+  refuses(
+      p, [](auto& q) { q.resume = 1; }, "checkpoint.bin");  // none in the folder
+  refuses(
+      p, [](auto& q) { q.frame_every = -0.1; }, "frame_every");
+  refuses(
+      p, [](auto& q) { q.frame_every = 5; }, "frame_every");  // after t_end = 1.185 s
 }
 
 TEST_CASE(
@@ -202,4 +215,71 @@ TEST_CASE(
   // And OpenMP equals Serial: each pair's points summed in emission order, no atomics.
   CHECK(loads_of<backends::Omp>(q) == loads_of<backends::Serial>(q));
 #endif
+}
+
+TEST_CASE("ship in broken ice (polyhedron floes): a run cut by checkpoints and resumed writes the uncut run's loads") {
+  // Reference: the uncut run's loads.csv, byte for byte (the broken-ice issue's determinism line
+  // "resumed = uncut run"). The CI case to 0.65 s (into the steady window, floes on the bow), in
+  // three parts: to 0.52 s (the shortest t_end the check allows: 16 samples of the window, which
+  // opens at 0.484 s) with checkpoints every 0.2 s; resumed with a wall limit that stops it at
+  // its first sample (a checkpoint, then a clean stop); resumed to the end.
+  auto p = small("icedem_ship_broken_uncut");
+  p.t_end = 0.65;
+  const auto uncut = loads_of<ICEDEM_TEST_BACKEND>(p);
+  auto cut = small("icedem_ship_broken_cut");
+  std::filesystem::remove_all(cut.output_dir);
+  cut.t_end = 0.52;
+  cut.checkpoint_every = 0.2;
+  const std::filesystem::path dir = cut.output_dir;
+  std::ostringstream log;
+  {
+    auto sim = Ship::build<Config>(cut);
+    const auto s = Ship::run(sim, cut, log);
+    CHECK(s.stopped_at == 0);
+  }
+  REQUIRE(std::filesystem::exists(dir / "checkpoint.bin"));
+  auto rest = cut;
+  rest.resume = 1;
+  rest.t_end = p.t_end;
+  rest.checkpoint_every = 0;
+  // What the run simulates may not change on resume: refused naming the key, the folder as it was.
+  const auto before = slurp(dir / "loads.csv");
+  for (const auto& [edit, key] : std::vector<std::pair<std::function<void(Ship::Params&)>, std::string>>{
+           {[](auto& q) { q.speed = 0.6; }, "speed"},
+           {[](auto& q) { q.contact_stiffness = 2e5; }, "contact_stiffness"},
+           {[](auto& q) { q.sample_every = 0.001; }, "sample_every"}}) {
+    auto other = rest;
+    edit(other);
+    std::string what;
+    try {
+      auto sim = Ship::build<Config>(other);
+      Ship::run(sim, other, log);
+    } catch (const io::ParameterError& e) {
+      what = e.what();
+    }
+    INFO("message: " << what);
+    CHECK(what.find(key) != std::string::npos);
+    CHECK(what.find("resume = 1") != std::string::npos);
+  }
+  CHECK(slurp(dir / "loads.csv") == before);
+  {
+    auto part = rest;
+    part.wall_limit = 1e-9;  // s: out of time at the first sample
+    auto sim = Ship::build<Config>(part);
+    const auto s = Ship::run(sim, part, log);
+    CAPTURE(s.stopped_at);
+    CHECK(s.stopped_at > cut.t_end);
+    CHECK(s.stopped_at < cut.t_end + 2 * p.sample_every);
+  }
+  {
+    auto sim = Ship::build<Config>(rest);
+    const auto s = Ship::run(sim, rest, log);
+    CHECK(s.stopped_at == 0);
+    CHECK(double(sim.time()) == doctest::Approx(p.t_end).epsilon(1e-3));
+  }
+  const auto resumed = slurp(dir / "loads.csv");
+  CHECK(uncut.size() > 10000);
+  CHECK(resumed.size() == uncut.size());
+  CHECK(resumed == uncut);
+  std::filesystem::remove_all(dir);
 }

@@ -20,13 +20,16 @@
 #include "icedem/engine/run.hpp"
 #include "icedem/engine/simulation.hpp"
 #include "icedem/geometry/mesh_tools.hpp"
+#include "icedem/io/check.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/probes/basic.hpp"
 #include "icedem/probes/checkpoints.hpp"
+#include "icedem/probes/frames.hpp"
 #include "icedem/probes/guard.hpp"
 #include "icedem/probes/progress.hpp"
 #include "icedem/scenarios/broken_ice.hpp"
+#include "icedem/scenarios/run_params.hpp"
 #include "icedem/scenarios/ship.hpp"
 
 namespace icedem::scenarios {
@@ -54,7 +57,8 @@ struct ShipBrokenIce {
   /// ShipLevelIce's CPU model hull (2.4 m x 0.45 m, 30 deg stem) at 0.5 m/s: a steady window of
   /// 0.84 m of travel (1.7 s), a few minutes on one core (docs/ship-broken/README.md). The
   /// floes' pair contacts take most of a step (80 %, perf), so a run's cost grows with the floes.
-  struct Params : broken_ice::IceParams {
+  /// Long runs go on in parts (LongRunParams: checkpoint_every, wall_limit, resume).
+  struct Params : broken_ice::IceParams, LongRunParams {
     ship::Hull hull;
     /// Ice field along the course, m: the steady window is field_length - bow_in_ice of travel
     /// (0.46 m of bow in 5 cm ice for the default hull).
@@ -68,6 +72,10 @@ struct ShipBrokenIce {
     double dt_safety = 0.3;       ///< fraction of the critical step, -
     double sample_every = 0.002;  ///< load sampling interval, s (a floe's impact lasts pi sqrt(m / kn), ~10 ms)
     double t_end = 0.0;           ///< s; 0 = until the stem has left the field by 0.3 bow lengths
+    /// VTK frame interval, s; 0 = no frames. Each frame (output_dir/vtk, io::FrameWriter): the
+    /// floes' cores as polygons (floes.pvd; their dilation r a cell field) and the hull's
+    /// triangles (wall0.pvd), as the paper's Fig. 13.
+    double frame_every = 0.0;
     std::string output_dir = "out/ship_broken_ice";
 
     template <class V>
@@ -86,6 +94,8 @@ struct ShipBrokenIce {
       v("sample_every", sample_every, "s", io::above(0.0), "load sampling interval");
       v("t_end", t_end, "s", io::at_least(0.0),
         "simulated time (0 = until the foremost point is 0.3 bow lengths past the far edge)");
+      LongRunParams::describe(v);
+      v("frame_every", frame_every, "s", io::at_least(0.0), "VTK frame interval (0 = none)");
       v("output_dir", output_dir, "", "output folder");
     }
   };
@@ -163,6 +173,10 @@ struct ShipBrokenIce {
            std::to_string(min_window_samples) + " samples of sample_every = " + num(p.sample_every) +
            " s; allowed range [" + num(l.bow_in_ice + need * p.speed) + ", inf) m, or a smaller sample_every");
     }
+    if (p.frame_every > t_end)
+      io::refuse("frame_every = ", p.frame_every, " s gives no frame after the first before t_end = ", t_end,
+                 " s; allowed range (0, ", t_end, "] s, or 0 for no frames");
+    p.check_resume(p.output_dir, p.frame_every);
     broken_ice::check_field(p, p.field_length, p.field_width, p.speed, "speed", "hull");
   }
 
@@ -216,6 +230,7 @@ struct ShipBrokenIce {
     double mean_fz = 0;  ///< mean vertical ice force on the hull over the window, N
     double wall_s = 0, simulated_s = 0;
     std::uint64_t steps = 0;
+    double stopped_at = 0;  ///< > 0: stopped by wall_limit at this time, s, a checkpoint saved
   };
 
   /// Batches of the window for the standard error of its mean.
@@ -269,8 +284,16 @@ struct ShipBrokenIce {
     return out;
   }
 
+  /// Keys a resumed run may change: how long and how it runs, not what it simulates.
+  static bool run_control(const std::string& key) { return LongRunParams::run_control(key); }
+
   /// Runs to t_end (end_time) writing loads.csv (ship::load_columns and the ice's kinetic
-  /// energy, J) and params.cfg into output_dir; returns the statistics of the steady window.
+  /// energy, J), params.cfg and, with frame_every, VTK frames into output_dir; returns the
+  /// statistics of the steady window. With checkpoint_every or wall_limit it saves
+  /// output_dir/checkpoint.bin at sample times (probes::Checkpoints; at wall_limit it then stops,
+  /// Summary::stopped_at); a resumed run (resume = 1) continues from it bit for bit, loads.csv
+  /// kept up to it and continued, refused before any work when its parameters differ from those
+  /// of the run that wrote it in any key but LongRunParams::run_control_keys.
   template <class Sim>
   static Summary run(Sim& sim, const Params& p, std::ostream& log = std::cout) {
     namespace fs = std::filesystem;
@@ -278,6 +301,13 @@ struct ShipBrokenIce {
     const auto hull = hull_mesh(p);
     const ship::Layout l = layout(p, hull);
     const double t_end = end_time(p, l);
+    const std::string allowed = LongRunParams::run_control_keys;
+    probes::start_or_resume(sim, p, dir, p.resume, t_end, run_control, allowed, log);
+    std::vector<std::vector<double>> kept_rows;
+    if (p.resume) {
+      const auto samples = sim.step_count() / interval_steps(p.sample_every, double(sim.dt()));
+      kept_rows = probes::records_until(dir / "loads.csv", double(sim.time()), samples);
+    }
     probes::write_params(dir, p);
     log << "ship in broken ice: " << sim.size() << " floes, h = " << p.thickness
         << " m, r = " << broken_ice::dilation(p) << " m, C = " << p.concentration << "; hull "
@@ -285,26 +315,38 @@ struct ShipBrokenIce {
         << " triangles, at " << p.speed << " m/s\n  dt = " << sim.dt() << " s (critical " << sim.critical_time_step()
         << " s, " << sim.time_step_limit() << "); steady window from " << l.steady_from << " m to " << l.steady_to
         << " m of travel; t_end = " << t_end << " s\n";
+    if (p.resume) log << "resumed at t = " << sim.time() << " s (step " << sim.step_count() << ")\n";
     auto columns = ship::load_columns();
     columns.push_back("kinetic_energy");
-    io::CsvWriter loads(dir / "loads.csv", columns);
+    auto loads = io::CsvWriter::rewrite(dir / "loads.csv", columns, kept_rows);
     Records records;
+    auto note_row = [&](const std::vector<double>& row) {
+      records.t.push_back(row[0]);
+      records.distance.push_back(row[1]);
+      records.fz.push_back(row[4]);
+      records.resistance.push_back(row[8]);
+    };
+    for (const auto& row : kept_rows) note_row(row);
     probes::Every load_probe{p.sample_every, [&](Sim& s, const RunClock&) {
                                auto row = ship::load_row(s, p.speed, p.ramp_time);
                                const auto e = s.energies();
                                row.push_back(double(e.kinetic_translation + e.kinetic_rotation));
                                loads.row(row);
-                               records.t.push_back(row[0]);
-                               records.distance.push_back(row[1]);
-                               records.fz.push_back(row[4]);
-                               records.resistance.push_back(row[8]);
+                               note_row(row);
                              }};
     probes::Progress progress(log, t_end);
     // First of the probes: a run going wrong stops before that step's records, its kinetic
     // energy held to 1e3 x that of the whole field moving at the ship's speed.
     const double ice_mass = broken_ice::ice_mass(p, p.field_length, p.field_width);
     probes::Guard guard(p.sample_every, {.reference_energy = 0.5 * ice_mass * p.speed * p.speed});
-    const RunOutcome r = run_until(sim, t_end, guard, load_probe, progress);
+    probes::Checkpoints checkpoints{.path = dir / "checkpoint.bin",
+                                    .seconds = p.sample_every,
+                                    .checkpoint_every = p.checkpoint_every,
+                                    .wall_limit = p.wall_limit,
+                                    .flush = [&] { loads.flush(); },
+                                    .run = probes::physics_parameters(p, run_control)};
+    probes::Frames frames(dir / "vtk", p.frame_every);
+    const RunOutcome r = run_until(sim, t_end, guard, load_probe, progress, checkpoints, frames);
     loads.flush();
     Summary out = summarise(records, p, l);
     out.floes = sim.size();
@@ -316,6 +358,7 @@ struct ShipBrokenIce {
     out.wall_s = r.wall_s;
     out.simulated_s = r.simulated_s;
     out.steps = sim.step_count();
+    out.stopped_at = r.stopped ? double(sim.time()) : 0.0;
     return out;
   }
 };
