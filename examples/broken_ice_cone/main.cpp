@@ -37,7 +37,8 @@ int main(int argc, char** argv) try {
   const auto summary = Scenario::run(sim, *parsed);
   io::write_file_atomically(std::filesystem::path(parsed->output_dir) / "summary.txt",
                             [&](std::ostream& os) { print_summary(os, summary); });
-  std::cout << "outputs in " << parsed->output_dir << ": loads.csv, summary.txt, params.cfg\n";
+  std::cout << "outputs in " << parsed->output_dir << ": loads.csv, summary.txt, params.cfg"
+            << (parsed->frame_every > 0 ? ", vtk/*.pvd" : "") << '\n';
   return print_summary(std::cout, summary);
 } catch (const std::exception& e) {
   std::cerr << "error: " << e.what() << '\n';

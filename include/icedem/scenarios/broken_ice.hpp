@@ -26,6 +26,7 @@
 #include "icedem/math/constants.hpp"
 #include "icedem/probes/basic.hpp"
 #include "icedem/probes/checkpoints.hpp"
+#include "icedem/probes/frames.hpp"
 #include "icedem/probes/guard.hpp"
 #include "icedem/probes/progress.hpp"
 #include "icedem/scenarios/level_ice_cone.hpp"
@@ -292,6 +293,8 @@ struct BrokenIceCone {
     double dt_safety = 0.3;      ///< fraction of the critical step, -
     double sample_every = 0.01;  ///< load sampling interval, s
     double t_end = 5.0;          ///< simulated time, s
+    /// VTK frame interval, s; 0 = no frames (output_dir/vtk: the floes' cores as polygons, the cone's triangles).
+    double frame_every = 0.0;
     std::string output_dir = "out/broken_ice_cone";
 
     template <class V>
@@ -311,6 +314,7 @@ struct BrokenIceCone {
       v("dt_safety", dt_safety, "-", io::above(0.0).upto(1.0), "fraction of the critical step");
       v("sample_every", sample_every, "s", io::above(0.0), "load sampling interval");
       v("t_end", t_end, "s", io::above(0.0), "simulated time");
+      v("frame_every", frame_every, "s", io::at_least(0.0), "VTK frame interval (0 = none)");
       v("output_dir", output_dir, "", "output folder");
     }
   };
@@ -362,6 +366,9 @@ struct BrokenIceCone {
     if (!(p.sample_every < p.t_end))
       io::refuse("sample_every = ", p.sample_every, " s gives no record before t_end = ", p.t_end,
                  " s; allowed range (0, ", p.t_end, ") s");
+    if (p.frame_every > p.t_end)
+      io::refuse("frame_every = ", p.frame_every, " s gives no frame after the first before t_end = ", p.t_end,
+                 " s; allowed range (0, ", p.t_end, "] s, or 0 for no frames");
     if (p.dt > 0 && !(p.t_end / p.dt <= double(max_run_steps)))
       io::refuse("dt = ", p.dt, " s needs more steps to t_end than a run can count; allowed range [",
                  p.t_end / double(max_run_steps), ", critical] s, or 0");
@@ -420,8 +427,8 @@ struct BrokenIceCone {
     probes::GuardRecord guard;       ///< what the run guard saw without stopping (points dropped beyond K)
   };
 
-  /// Runs to t_end writing loads.csv (t, Fx, Fy, Fz of the cone, N) and params.cfg into
-  /// output_dir; returns the load statistics.
+  /// Runs to t_end writing loads.csv (t, Fx, Fy, Fz of the cone, N), params.cfg and, with
+  /// frame_every, VTK frames (io::FrameWriter) into output_dir; returns the load statistics.
   template <class Sim>
   static Summary run(Sim& sim, const Params& p, std::ostream& log = std::cout) {
     namespace fs = std::filesystem;
@@ -452,7 +459,8 @@ struct BrokenIceCone {
     // energy held to 1e3 x that of the field drifting at U.
     const double ice_mass = broken_ice::ice_mass(p, p.field_length, p.field_width);
     probes::Guard guard(p.sample_every, {.reference_energy = 0.5 * ice_mass * p.drift_speed * p.drift_speed});
-    const RunOutcome r = run_until(sim, p.t_end, guard, load_probe, progress);
+    probes::Frames frames(dir / "vtk", p.frame_every);
+    const RunOutcome r = run_until(sim, p.t_end, guard, load_probe, progress, frames);
     loads.flush();
     out.wall_s = r.wall_s;
     out.guard = guard.record();

@@ -167,12 +167,7 @@ struct ShipLevelIce {
       io::refuse("the design formulas refuse this hull and ice: ", e.what(),
                  "; check hull.stem_angle and hull.entrance_angle (allowed (0, 90) deg) and structure_friction");
     }
-    if (p.resume && !std::filesystem::exists(std::filesystem::path(p.output_dir) / "checkpoint.bin"))
-      io::refuse("resume = 1: ", (std::filesystem::path(p.output_dir) / "checkpoint.bin").string(),
-                 " does not exist (a run with wall_limit or checkpoint_every writes it); allowed: resume = 0");
-    if (p.resume && p.frame_every > 0)
-      io::refuse("resume = 1 with frame_every = ", p.frame_every,
-                 " s: a resumed run does not continue the VTK frame series; allowed: frame_every = 0 when resuming");
+    p.check_resume(p.output_dir, p.frame_every);
     if (p.sponge_width > 0 && !(p.sponge_width < 0.5 * (p.field_width - beam)))
       io::refuse("sponge_width = ", p.sponge_width,
                  " m: the side bands would reach the hull's path; allowed range [0, ", 0.5 * (p.field_width - beam),
