@@ -110,11 +110,11 @@ endif()
 icedem_add_example(ship_broken_ice ship_broken_ice/main.cpp)
 if(ICEDEM_BUILD_TESTS)
   # Smoke run of CI size: a 1 m hull through 5 floes of 0.2 m; exit code 0 needs a load and a
-  # positive mean resistance over the steady window.
+  # positive mean resistance over the steady window; 3 VTK frames (floes as polygons, the hull).
   add_test(NAME example_ship_broken_ice_smoke
            COMMAND ship_broken_ice field_length=0.5 field_width=0.4 hull.length=1 hull.beam=0.2 hull.draft=0.1
                    hull.depth=0.2 hull.bow_length=0.2 hull.parallel_length=0.5 hull.bow_segments=6 gap=0.02
-                   ramp_time=0.05 output_dir=${CMAKE_CURRENT_BINARY_DIR}/smoke_ship_broken)
+                   ramp_time=0.05 frame_every=0.5 output_dir=${CMAKE_CURRENT_BINARY_DIR}/smoke_ship_broken)
   set_tests_properties(example_ship_broken_ice_smoke PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   # Refused before any work, naming the key: the 0.45 m beam of the default hull does not fit.
   add_test(NAME example_ship_broken_ice_refuses_bad_input COMMAND ship_broken_ice field_width=0.3)
@@ -123,8 +123,9 @@ if(ICEDEM_BUILD_TESTS)
 endif()
 icedem_add_example(ship_broken_ice_study ship_broken_ice_study/main.cpp)
 if(ICEDEM_BUILD_TESTS)
-  # Smoke run of CI size: the smoke case above at 2 speeds, each ended at its steady window's
-  # end; every run must meet a positive mean resistance (exit code 0) and the fit is printed.
+  # Smoke run of CI size: the smoke case above at 2 speeds x 2 floe fields (realizations), each
+  # ended at its steady window's end; every run must meet a positive mean resistance (exit code
+  # 0) and the fits are printed.
   add_test(NAME example_ship_broken_ice_study_smoke
            COMMAND ship_broken_ice_study speeds=0.5,0.7 ship.field_length=0.5 ship.field_width=0.4 ship.hull.length=1
                    ship.hull.beam=0.2 ship.hull.draft=0.1 ship.hull.depth=0.2 ship.hull.bow_length=0.2
