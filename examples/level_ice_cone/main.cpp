@@ -9,6 +9,7 @@
 #include "icedem/io/file.hpp"
 #include "icedem/io/plot.hpp"
 #include "icedem/scenarios/level_ice_cone.hpp"
+#include "summary.hpp"
 
 using namespace icedem;
 using Config = examples::BondedIce;
@@ -58,8 +59,8 @@ int main(int argc, char** argv) try {
             << (params.frame_every > 0 ? ", vtk/*.pvd" : "")
             << (params.checkpoint_every > 0 || params.wall_limit > 0 ? ", checkpoint.bin" : "") << '\n';
   io::write_file_atomically(std::filesystem::path(params.output_dir) / "summary.txt",
-                            [&](std::ostream& os) { Scenario::print_summary(os, summary, params); });
-  return Scenario::print_summary(std::cout, summary, params);
+                            [&](std::ostream& os) { examples::cone::print_summary(os, summary, params); });
+  return examples::cone::print_summary(std::cout, summary, params);
 } catch (const std::exception& e) {
   std::cerr << "error: " << e.what() << '\n';
   return 2;
