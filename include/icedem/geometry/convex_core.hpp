@@ -59,7 +59,15 @@ inline std::string poly_num(double v) {
   return s.str();
 }
 
-inline std::string poly_edge(Index a, Index b) { return "(" + std::to_string(a) + ", " + std::to_string(b) + ")"; }
+// Appended piece by piece: g++ 12 warns (-Wrestrict, a false positive) on "(" + std::to_string(a).
+inline std::string poly_edge(Index a, Index b) {
+  std::string s = "(";
+  s += std::to_string(a);
+  s += ", ";
+  s += std::to_string(b);
+  s += ")";
+  return s;
+}
 
 inline bool poly_finite(const PolyVec& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
