@@ -103,6 +103,45 @@ TEST_CASE("memory: a sheet too large for the machine is refused before its packi
   CHECK_NOTHROW(scenarios::level_ice::check_sheet_memory(ice, 2.5, 1e6, std::nullopt));
 }
 
+TEST_CASE("memory: a specimen too large for the machine, or for the GPU, is refused before a sphere is placed") {
+  scenarios::PackingParams hcp;  // the laboratory's default packing
+  // A 0.1 m cube of 5 mm spheres: pi / (3 sqrt 2) x 1e-3 m^3 / (pi / 6 x 1.25e-7 m^3) = 11 314
+  // spheres (an upper bound for the lattice); a 10 m cube of them 1.13e10.
+  CHECK_NOTHROW(scenarios::check_specimen_memory({0.1, 0.1, 0.1}, 0.005, hcp, 16e9, std::nullopt));
+  std::string what;
+  try {
+    scenarios::check_specimen_memory({10, 10, 10}, 0.005, hcp, 16e9, std::nullopt);
+  } catch (const io::ParameterError& e) {
+    what = e.what();
+  }
+  INFO(what);
+  CHECK(what.find("the model needs about") == 0);
+  CHECK(what.find("a hcp specimen of 10 m x 10 m x 10 m holds about 1.13e+10 spheres of diameter 0.005 m") !=
+        std::string::npos);
+  CHECK(what.find("make the specimen smaller or the spheres larger (diameter)") != std::string::npos);
+  // The GPU's free memory is checked against the device columns alone (a CUDA build passes
+  // cudaMemGetInfo's figure; here it is given): a 1 m cube of 5 mm random spheres, 8.08e6 of
+  // them, needs ColumnBytes x counts.
+  scenarios::PackingParams random;
+  random.packing = "random";
+  const double n = 0.55 * 1.0 / (4.0 / 3.0 * 3.14159265358979 * 0.0025 * 0.0025 * 0.0025 * 1.04);
+  const auto e = estimate_memory<double, bonds::ParallelBond<double>::State, contact::HertzMindlin<double>::History>(
+      {.elements = n, .bonds = 6 * n, .pairs = 6 * n}, false);
+  what.clear();
+  try {
+    scenarios::check_specimen_memory({1, 1, 1}, 0.005, random, std::nullopt, 0.5 * e.device_bytes);
+  } catch (const io::ParameterError& ex) {
+    what = ex.what();
+  }
+  INFO(what);
+  CHECK(what.find("of device memory (a random specimen of 1 m x 1 m x 1 m holds about 8.08e+06 spheres") !=
+        std::string::npos);
+  CHECK(what.find("the GPU has") != std::string::npos);
+  CHECK_NOTHROW(scenarios::check_specimen_memory({1, 1, 1}, 0.005, random, std::nullopt, 2 * e.device_bytes));
+  // No device (a host build): not checked.
+  CHECK(!available_device_bytes());
+}
+
 TEST_CASE("memory: the estimate from the counts and ColumnBytes is what a built sheet holds on its backend") {
   using Config = Policies<shapes::Sphere<double>, contact::HertzMindlin<double>, bonds::ParallelBond<double>,
                           integrators::VelocityVerlet, backends::Serial>;

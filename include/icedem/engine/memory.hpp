@@ -17,6 +17,10 @@
 #include "icedem/math/vec3.hpp"
 #include "icedem/water/water.hpp"
 
+#if defined(__CUDACC__)
+#include <cuda_runtime_api.h>
+#endif
+
 namespace icedem {
 
 /// What sizes a model.
@@ -99,6 +103,29 @@ inline std::optional<double> available_host_bytes() {
   return std::nullopt;
 }
 
+/// The device memory free to this process, bytes: cudaMemGetInfo's free bytes in a CUDA build
+/// (.cu); none elsewhere, or where the call fails (then nothing is checked).
+inline std::optional<double> available_device_bytes() {
+#if defined(__CUDACC__)
+  std::size_t free = 0, total = 0;
+  if (cudaMemGetInfo(&free, &total) == cudaSuccess) return double(free);
+#endif
+  return std::nullopt;
+}
+
+/// The refusal for a model of `needed` device bytes on a device with `available` free bytes, or
+/// none when it fits (or available is unknown).
+inline std::optional<std::string> device_memory_shortfall(double needed, std::optional<double> available,
+                                                          const std::string& what, const std::string& advice) {
+  if (!available || !(needed > *available)) return std::nullopt;
+  char b[160];
+  std::snprintf(b, sizeof b, "the model needs about %.3g GB of device memory (", needed / 1e9);
+  std::string m = b;
+  m += what;
+  std::snprintf(b, sizeof b, "), the GPU has %.3g GB free (cudaMemGetInfo); ", *available / 1e9);
+  return m + b + advice;
+}
+
 /// The refusal for a model of `needed` host bytes on a machine with `available` bytes, or none
 /// when it fits (or available is unknown): "the model needs about X GB of host memory (what),
 /// this machine has Y GB available; advice".
@@ -113,11 +140,15 @@ inline std::optional<std::string> memory_shortfall(double needed, std::optional<
   return m + b + advice;
 }
 
-/// Throws std::invalid_argument with memory_shortfall's message when the estimate's host bytes
-/// exceed the available memory.
-inline void require_memory(const MemoryEstimate& e, const std::string& what, const std::string& advice,
-                           std::optional<double> available = available_host_bytes()) {
-  if (auto m = memory_shortfall(e.host_bytes, available, what, advice)) throw std::invalid_argument(*m);
+/// Throws Error (std::invalid_argument, or a program's parameter error) with memory_shortfall's
+/// message when the estimate's host bytes exceed the available memory, or with
+/// device_memory_shortfall's when its device bytes exceed the device's free memory.
+template <class Error = std::invalid_argument>
+void require_memory(const MemoryEstimate& e, const std::string& what, const std::string& advice,
+                    std::optional<double> available = available_host_bytes(),
+                    std::optional<double> device_available = available_device_bytes()) {
+  if (auto m = memory_shortfall(e.host_bytes, available, what, advice)) throw Error(*m);
+  if (auto m = device_memory_shortfall(e.device_bytes, device_available, what, advice)) throw Error(*m);
 }
 
 }  // namespace icedem

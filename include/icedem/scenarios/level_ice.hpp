@@ -161,34 +161,20 @@ inline double sheet_spheres(const LevelIceParams& ice, double length, double wid
   return phi * length * width * ice.thickness / sphere;
 }
 
-/// Bonds and contact-pair capacity per sphere of a bonded sheet, for the memory estimate: an
-/// HCP sphere has 12 touching neighbours (6 bonds each), the random sheet packing of the cone's
-/// default case 4.7 (2841 spheres, 13 294 bonds, tolerance 0.7 r). The contact list holds the
-/// unbonded candidates within the skin, which grow as bonds break into contacts: counted as many.
-inline constexpr double sheet_bonds_per_sphere = 6.0;
-inline constexpr double sheet_pairs_per_sphere = 6.0;
-
 /// Refuses, before the packing is generated, a sheet whose model would not fit the host's
-/// memory (engine/memory.hpp: the cone's and the ship's Config, double with parallel bonds and
-/// Hertz-Mindlin; host backends keep the columns in host memory, a .cu build on the device).
-/// Throws io::ParameterError naming the sheet's size and radius.
+/// memory or, in a CUDA build, the GPU's free memory (scenarios/specimen.hpp
+/// check_bonded_memory). Throws io::ParameterError naming the sheet's size and radius.
 inline void check_sheet_memory(const LevelIceParams& ice, double length, double width,
-                               std::optional<double> available = available_host_bytes()) {
+                               std::optional<double> available = available_host_bytes(),
+                               std::optional<double> device = available_device_bytes()) {
   const double n = sheet_spheres(ice, length, width);
-#if defined(__CUDACC__)
-  constexpr bool device_is_host = false;
-#else
-  constexpr bool device_is_host = true;
-#endif
-  const auto e = estimate_memory<double, bonds::ParallelBond<double>::State, contact::HertzMindlin<double>::History>(
-      {.elements = n, .bonds = sheet_bonds_per_sphere * n, .pairs = sheet_pairs_per_sphere * n}, device_is_host);
   char what[200], advice[300];
   std::snprintf(what, sizeof what, "a sheet of %.6g m x %.6g m x %.6g m holds about %.3g spheres of radius %.6g m",
                 length, width, ice.thickness, n, ice.radius);
   std::snprintf(advice, sizeof advice,
                 "make the sheet smaller or the spheres larger (radius): the count goes as length x width x "
                 "thickness / radius^3");
-  if (auto m = memory_shortfall(e.host_bytes, available, what, advice)) throw io::ParameterError(*m);
+  check_bonded_memory(n, what, advice, available, device);
 }
 
 /// The sheet of `ice` over [x0, x0 + length] x [y0, y0 + width], floating at its draft under

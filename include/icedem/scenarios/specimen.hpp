@@ -16,8 +16,12 @@
 #include <vector>
 
 #include "icedem/analysis/fit.hpp"
+#include "icedem/bonds/parallel_bond.hpp"
+#include "icedem/contact/hertz_mindlin.hpp"
 #include "icedem/contact/material.hpp"
 #include "icedem/core/types.hpp"
+#include "icedem/engine/memory.hpp"
+#include "icedem/io/check.hpp"
 #include "icedem/io/file.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/math/constants.hpp"
@@ -405,6 +409,51 @@ inline void write_cached_packing(const std::filesystem::path& file, const Specim
   const double r0 = diameter / 2, s = p.size_spread;
   return static_cast<std::size_t>(
       std::llround(p.solid_fraction * size.x * size.y * size.z / (detail::sphere_volume(r0) * (1 + s * s))));
+}
+
+/// Bonds and contact-pair capacity per sphere of a bonded packing, for the memory estimate: an
+/// HCP sphere has 12 touching neighbours (6 bonds each), the random sheet packing of the cone's
+/// default case 4.7 (2841 spheres, 13 294 bonds, tolerance 0.7 r). The contact list holds the
+/// unbonded candidates within the skin, which grow as bonds break into contacts: counted as many.
+inline constexpr double bonds_per_sphere = 6.0;
+inline constexpr double pairs_per_sphere = 6.0;
+
+/// Refuses (io::ParameterError: the model's size, the memory the machine has, `advice`) a
+/// bonded packing of about n spheres whose model would not fit the host's available memory or,
+/// in a CUDA build, the GPU's free memory (engine/memory.hpp; the Config of the programs:
+/// double, parallel bonds, Hertz-Mindlin; host backends keep the columns in host memory).
+inline void check_bonded_memory(double n, const std::string& what, const std::string& advice,
+                                std::optional<double> host = available_host_bytes(),
+                                std::optional<double> device = available_device_bytes()) {
+#if defined(__CUDACC__)
+  constexpr bool device_is_host = false;
+#else
+  constexpr bool device_is_host = true;
+#endif
+  const auto e = estimate_memory<double, bonds::ParallelBond<double>::State, contact::HertzMindlin<double>::History>(
+      {.elements = n, .bonds = bonds_per_sphere * n, .pairs = pairs_per_sphere * n}, device_is_host);
+  require_memory<io::ParameterError>(e, what, advice, host, device);
+}
+
+/// Refuses, before a sphere is placed, a specimen of packing p in a box of `size` (m) for
+/// spheres of diameter D (m) whose model would not fit the memory (check_bonded_memory), naming
+/// the box, the diameter and the count: HCP and the jittered lattice at their densest,
+/// pi / (3 sqrt 2) of the box, random packings at their target solid fraction.
+inline void check_specimen_memory(const math::Vec3<double>& size, double diameter, const PackingParams& p,
+                                  std::optional<double> host = available_host_bytes(),
+                                  std::optional<double> device = available_device_bytes()) {
+  const bool random = p.packing == "random";
+  const double phi = random ? p.solid_fraction : math::pi<double> / (3 * std::sqrt(2.0));
+  const double s = random ? p.size_spread : 0.0;
+  const double n = phi * size.x * size.y * size.z / (detail::sphere_volume(diameter / 2) * (1 + s * s));
+  char what[200];
+  std::snprintf(what, sizeof what,
+                "a %s specimen of %.6g m x %.6g m x %.6g m holds about %.3g spheres of diameter %.6g m",
+                p.packing.c_str(), size.x, size.y, size.z, n, diameter);
+  check_bonded_memory(n, what,
+                      "make the specimen smaller or the spheres larger (diameter): the count goes as its volume / "
+                      "diameter^3",
+                      host, device);
 }
 
 /// The velocity field "at rest": every sphere starts still.

@@ -174,6 +174,7 @@ struct ThreePointBending {
 
   static Specimen specimen(const Params& p) {
     const double len = length(p);
+    check_specimen_memory({len, p.width, p.depth}, p.diameter, p.packing);  // before a sphere is placed
     return make_specimen({-len / 2, -p.width / 2, 0}, {len, p.width, p.depth}, p.diameter, p.packing);
   }
 

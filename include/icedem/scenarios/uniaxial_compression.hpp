@@ -98,6 +98,7 @@ struct UniaxialCompression {
 
   /// The specimen's spheres (without building a simulation): counts and solid fraction.
   static Specimen specimen(const Params& p) {
+    check_specimen_memory({p.side, p.side, p.height}, p.diameter, p.packing);  // before a sphere is placed
     return make_specimen({-p.side / 2, -p.side / 2, 0}, {p.side, p.side, p.height}, p.diameter, p.packing);
   }
 
