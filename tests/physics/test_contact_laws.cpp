@@ -515,13 +515,9 @@ TEST_CASE_TEMPLATE_DEFINE("contact law: the damping ratio it reports is its forc
   Material ice = icedem::contact::sea_ice();
   for (const double e : {0.9, 0.3, 1e-4}) {
     ice.restitution = e;
-    icedem::contact::PairMaterial<double> pm{};
-    pm.e_star = e_star_of(ice, ice);
-    pm.g_star = g_star_of(ice, ice);
-    pm.friction = 0.3;
-    pm.restitution = e;
-    pm.damping = Law::damping_for_restitution(e);
-    pm.kt_ratio = 0.8;
+    // The law's own constants of the pair: E* (and G*) of ice on ice, friction 0.3, the damping
+    // that reproduces e (Law::damping_for_restitution).
+    const auto pm = Law::mix(ice, ice, {.friction = 0.3, .restitution = e});
     const double r_star = 0.01, m_star = 2e-3;  // m, kg
     auto fn = [&](double d, double approach) {
       typename Law::History h{};

@@ -250,7 +250,7 @@ int check_swap(const Body& a, const Pose& pa, double ra, const Body& b, const Po
 /// a vector.
 V3 spring_force_on_a(const Result& r, double kn) {
   icedem::contact::LinearSpringDashpot<double> law;
-  icedem::contact::PairMaterial<double> pm{};
+  icedem::contact::LinearSpringDashpotPair<double> pm{};
   pm.kn_linear = kn;
   pm.kt_ratio = 1.0;
   V3 f{};

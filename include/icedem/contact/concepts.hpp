@@ -38,28 +38,42 @@ struct ContactForce {
 /// A law that needs no memory between steps.
 struct NoHistory {};
 
-/// operator()(PairMaterial, ContactGeometry, RelativeMotion, History&, dt) -> ContactForce.
-/// Params and History are trivially copyable; the law never loops or knows the backend.
+/// operator()(Pair, ContactGeometry, RelativeMotion, History&, dt) -> ContactForce. The law owns
+/// its pair constants `Pair<U>` (what its kernel reads of a material pair, in scalar U, each
+/// convertible to another scalar by `as<V>()`) and their mixing rule `mix(a, b, choice)` from two
+/// host materials and the pair's choice of friction and restitution. Pair and History are
+/// trivially copyable; the law never loops or knows the backend.
 template <class L>
-concept ContactModel = requires(const L law, const PairMaterial<typename L::scalar>& pm,
+concept ContactModel = requires(const L law, const typename L::template Pair<typename L::scalar>& pm,
                                 const ContactGeometry<typename L::scalar>& g,
                                 const RelativeMotion<typename L::scalar>& m, typename L::History& h,
                                 typename L::scalar dt) {
   typename L::scalar;
   typename L::History;
+  typename L::template Pair<typename L::scalar>;
+  typename L::template Pair<double>;
   requires std::is_trivially_copyable_v<typename L::History>;
+  requires std::is_trivially_copyable_v<typename L::template Pair<typename L::scalar>>;
   { law(pm, g, m, h, dt) } -> std::same_as<ContactForce<typename L::scalar>>;
+  /// The pair constants of materials a and b (host, in double), the friction and restitution
+  /// chosen for the pair given.
+  { L::mix(Material{}, Material{}, PairChoice{}) } -> std::same_as<typename L::template Pair<double>>;
+  /// Conversion of the constants between the host's double and the kernels' scalar.
+  {
+    L::mix(Material{}, Material{}, PairChoice{}).template as<typename L::scalar>()
+    } -> std::same_as<typename L::template Pair<typename L::scalar>>;
+  { pm.template as<double>() } -> std::same_as<typename L::template Pair<double>>;
   /// Critical time step (s) of an element of material m, radius r (m) and mass (kg) in contact,
-  /// with pair properties pm, with a like element or (wall = true) a wall; the step loop
+  /// with pair constants pm, with a like element or (wall = true) a wall; the step loop
   /// refuses a step above the smallest over all pairs that can occur.
   {
-    L::critical_time_step(Material{}, PairMaterial<double>{}, double{}, double{}, bool{})
+    L::critical_time_step(Material{}, typename L::template Pair<double>{}, double{}, double{}, bool{})
     } -> std::convertible_to<double>;
   /// Dimensionless damping constant that reproduces restitution e (solved on the host).
   { L::damping_for_restitution(double{}) } -> std::convertible_to<double>;
   /// Critical damping ratio zeta of the contact linearised about any overlap (its dashpot over
   /// 2 sqrt(m* k_tangent)): the step loop shortens the critical step by sqrt(1 + zeta^2) - zeta.
-  { L::damping_ratio(PairMaterial<double>{}) } -> std::convertible_to<double>;
+  { L::damping_ratio(typename L::template Pair<double>{}) } -> std::convertible_to<double>;
 };
 
 }  // namespace icedem::contact

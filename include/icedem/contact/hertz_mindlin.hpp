@@ -30,18 +30,35 @@ ICEDEM_HD ICEDEM_INLINE math::Vec3<T> rotate_into_plane(const math::Vec3<T>& s, 
 
 /// Elastic-plastic spring rolling resistance (Ai et al. 2011, Powder Technol. 206, model C
 /// without damping): k_r = 2.25 kn mu_r^2 R*^2, |M_r| <= mu_r R* Fn.
+/// mu_r is the pair's rolling resistance coefficient, -.
 template <class T>
-ICEDEM_HD ICEDEM_INLINE math::Vec3<T> rolling_moment(const PairMaterial<T>& pm, T kn, T r, T fn,
-                                                     const math::Vec3<T>& spin, const math::Vec3<T>& n,
-                                                     math::Vec3<T>& m, T dt) {
-  if (pm.rolling == T(0)) return {};
-  const T kr = T(2.25) * kn * pm.rolling * pm.rolling * r * r;
+ICEDEM_HD ICEDEM_INLINE math::Vec3<T> rolling_moment(T mu_r, T kn, T r, T fn, const math::Vec3<T>& spin,
+                                                     const math::Vec3<T>& n, math::Vec3<T>& m, T dt) {
+  if (mu_r == T(0)) return {};
+  const T kr = T(2.25) * kn * mu_r * mu_r * r * r;
   m = rotate_into_plane(m, n);
   m += kr * dt * math::tangential(spin, n);
-  const T limit = pm.rolling * r * fn, mag = math::norm(m);
+  const T limit = mu_r * r * fn, mag = math::norm(m);
   if (mag > limit) m *= limit / mag;
   return m;
 }
+
+/// What Hertz-Mindlin reads of one ordered material pair: mixed on the host
+/// (HertzMindlin::mix), read in kernels.
+template <class T>
+struct HertzMindlinPair {
+  T e_star;    ///< effective modulus E*, Pa
+  T g_star;    ///< effective shear modulus G* of Mindlin's tangential spring, Pa
+  T friction;  ///< Coulomb coefficient, -
+  T rolling;   ///< rolling resistance coefficient, -
+  T damping;   ///< dimensionless damping c of the reduced Hertz equation, from restitution
+
+  /// The same constants in scalar U, each converted alone.
+  template <class U>
+  ICEDEM_HD HertzMindlinPair<U> as() const {
+    return {U(e_star), U(g_star), U(friction), U(rolling), U(damping)};
+  }
+};
 
 /// Hertz-Mindlin with restitution damping. Normal: Fn = 4/3 E* sqrt(R*) d^(3/2) + c sqrt(m* K)
 /// d^(1/4) approach speed, K = 4/3 E* sqrt(R*) (Tsuji et al. 1992 form; c solved so that the
@@ -51,9 +68,21 @@ template <class T>
 struct HertzMindlin {
   using scalar = T;
   using History = TangentialHistory<T>;
+  /// The law's constants of a material pair.
+  template <class U>
+  using Pair = HertzMindlinPair<U>;
 
-  ICEDEM_HD ContactForce<T> operator()(const PairMaterial<T>& pm, const ContactGeometry<T>& g,
-                                       const RelativeMotion<T>& m, History& h, T dt) const {
+  /// Mixes the pair constants of materials a and b (host): E* and G* exact for two elastic
+  /// spheres (Hertz 1882; Mindlin 1949; Johnson 1985, Contact Mechanics, secs. 4.2 and 7.2),
+  /// friction the pair's choice (geometric mean or override), rolling resistance the arithmetic
+  /// mean, and the damping constant that reproduces the chosen restitution exactly.
+  static Pair<double> mix(const Material& a, const Material& b, const PairChoice& c) {
+    return {effective_modulus(a, b), effective_shear_modulus(a, b), c.friction, mixed_rolling_friction(a, b),
+            damping_for_restitution(c.restitution)};
+  }
+
+  ICEDEM_HD ContactForce<T> operator()(const Pair<T>& pm, const ContactGeometry<T>& g, const RelativeMotion<T>& m,
+                                       History& h, T dt) const {
     const math::Vec3<T>& n = g.normal;
     const T d = g.overlap;
     const T sqrt_rd = std::sqrt(g.radius * d);
@@ -78,13 +107,13 @@ struct HertzMindlin {
       h.shear = kt > T(0) ? ft / kt : math::Vec3<T>{};
     }
     const T kn_tangent = T(1.5) * k_hertz * std::sqrt(d);
-    const math::Vec3<T> roll = rolling_moment(pm, kn_tangent, g.radius, fn, m.spin, n, h.rolling, dt);
+    const math::Vec3<T> roll = rolling_moment(pm.rolling, kn_tangent, g.radius, fn, m.spin, n, h.rolling, dt);
     const T energy = T(0.4) * elastic * d + (kt > T(0) ? T(0.5) * math::norm2(h.shear) * kt : T(0));
     return {ft - fn * n, roll, fn, energy};
   }
 
   /// Rayleigh time pi r sqrt(rho/G) / (0.1631 nu + 0.8766), s (REFERENCE.md).
-  static double critical_time_step(const Material& mat, const PairMaterial<double>&, double radius, double, bool) {
+  static double critical_time_step(const Material& mat, const Pair<double>&, double radius, double, bool) {
     const double g = mat.youngs_modulus / (2 * (1 + mat.poisson_ratio));
     return math::pi<double> * radius * std::sqrt(mat.density / g) / (0.1631 * mat.poisson_ratio + 0.8766);
   }
@@ -92,7 +121,7 @@ struct HertzMindlin {
   /// Linearised about overlap d, the normal law has the tangent stiffness k = 1.5 K d^(1/2) and
   /// the dashpot c sqrt(m* K) d^(1/4): zeta = c / (2 sqrt(1.5)) at every overlap, and the same
   /// for the tangential spring (its dashpot c sqrt(m* kt / 1.5)).
-  static double damping_ratio(const PairMaterial<double>& pm) { return pm.damping / (2 * std::sqrt(1.5)); }
+  static double damping_ratio(const Pair<double>& pm) { return pm.damping / (2 * std::sqrt(1.5)); }
 };
 static_assert(ContactModel<HertzMindlin<double>>);
 static_assert(ContactModel<HertzMindlin<float>>);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Element materials, pair properties and the combination rules between two materials.
+// Element materials (the host description), the pair choice of friction and restitution, and
+// the shared combination rules a contact law mixes its pair constants with.
 #pragma once
 
 #include <cmath>
@@ -11,7 +12,8 @@
 
 namespace icedem::contact {
 
-/// Bulk material of an element or a wall (SI units).
+/// Bulk material of an element or a wall (SI units): the host description (a name, validated
+/// below), never read by a kernel; a contact law mixes two into its own pair constants (Law::mix).
 struct Material {
   std::string name = "ice";
   double density = 910.0;         ///< kg/m^3; first-year sea ice 900-920 (REFERENCE.md)
@@ -31,65 +33,59 @@ inline Material steel() { return {"steel", 7850.0, 2.1e11, 0.3, 0.15, 0.5, 0.0, 
 /// Bohai-type first-year ice for contacts: ice-ice friction 0.05-0.3 (REFERENCE.md).
 inline Material sea_ice() { return {}; }
 
-/// Properties of one ordered material pair, computed on the host, read in kernels.
-template <class T>
-struct PairMaterial {
-  T e_star;       ///< effective modulus E* = 1 / ((1-nu_a^2)/E_a + (1-nu_b^2)/E_b), Pa
-  T g_star;       ///< effective shear modulus G* = 1 / (2(2-nu_a)(1+nu_a)/E_a + ...), Pa
-  T friction;     ///< -
-  T rolling;      ///< rolling resistance coefficient, -
-  T damping;      ///< dimensionless damping c of the law's reduced equation, from restitution
-  T restitution;  ///< -
-  T kn_linear;    ///< N/m: series combination of the materials' linear_stiffness (0: the linear law uses 4 E* R*)
-  T kt_ratio;     ///< kt / kn of the linear law
-};
-
-/// Combination rules (documented in the README): E*, G* exact for two elastic spheres (Hertz,
-/// Mindlin); friction and restitution by geometric mean unless a pair override is given;
-/// rolling friction by arithmetic mean; linear springs in series.
+/// A pair override of friction and restitution (Model::set_pair), in both orders.
 struct PairOverride {
   int a, b;
   double friction, restitution;
 };
 
+/// The friction and restitution chosen for one ordered material pair, before a law mixes the
+/// rest: the geometric means of the two materials' values unless a pair override is given.
+struct PairChoice {
+  double friction;     ///< Coulomb coefficient, -
+  double restitution;  ///< normal coefficient of restitution, -
+};
+
+/// The choice for materials a and b (indices ia, ib): sqrt(mu_a mu_b) and sqrt(e_a e_b), or the
+/// last override naming the pair in either order.
+inline PairChoice choose_pair(const Material& a, const Material& b, unsigned ia, unsigned ib,
+                              const std::vector<PairOverride>& overrides) {
+  PairChoice c{std::sqrt(a.friction * b.friction), std::sqrt(a.restitution * b.restitution)};
+  for (const auto& o : overrides)
+    if ((o.a == int(ia) && o.b == int(ib)) || (o.a == int(ib) && o.b == int(ia))) c = {o.friction, o.restitution};
+  return c;
+}
+
+/// Effective modulus of two elastic bodies, E* = 1 / ((1-nu_a^2)/E_a + (1-nu_b^2)/E_b), Pa
+/// (Johnson 1985, Contact Mechanics, sec. 4.2).
 inline double effective_modulus(const Material& a, const Material& b) {
   return 1.0 / ((1 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
                 (1 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
 }
+/// Effective shear modulus of Mindlin's tangential compliance, G* = 1 / ((2-nu_a)/G_a +
+/// (2-nu_b)/G_b) with G = E / (2 (1+nu)), Pa (Johnson 1985, sec. 7.2).
 inline double effective_shear_modulus(const Material& a, const Material& b) {
   return 1.0 / (2 * (2 - a.poisson_ratio) * (1 + a.poisson_ratio) / a.youngs_modulus +
                 2 * (2 - b.poisson_ratio) * (1 + b.poisson_ratio) / b.youngs_modulus);
 }
+/// Rolling resistance coefficient of a pair: the arithmetic mean of the two materials', -.
+inline double mixed_rolling_friction(const Material& a, const Material& b) {
+  return 0.5 * (a.rolling_friction + b.rolling_friction);
+}
 
-/// The law constants of every ordered material pair, row a, column b, by the combination rules
-/// above (overrides for friction and restitution in both orders); the law turns restitution
-/// into its damping constant (Law::damping_for_restitution).
+/// The contact law's constants of every ordered material pair, row a, column b, in the
+/// kernels' scalar T: each mixed on the host by the law (Law::mix) from the two materials and
+/// the pair's choice of friction and restitution (choose_pair).
 template <class Law, class T>
-std::vector<PairMaterial<T>> pair_table(const std::vector<Material>& materials,
-                                        const std::vector<PairOverride>& overrides) {
+std::vector<typename Law::template Pair<T>> pair_table(const std::vector<Material>& materials,
+                                                       const std::vector<PairOverride>& overrides) {
   const unsigned nm = static_cast<unsigned>(materials.size());
-  std::vector<PairMaterial<T>> table(nm * nm);
+  std::vector<typename Law::template Pair<T>> table(nm * nm);
   for (unsigned a = 0; a < nm; ++a)
     for (unsigned b = 0; b < nm; ++b) {
       const auto& ma = materials[a];
       const auto& mb = materials[b];
-      double mu = std::sqrt(ma.friction * mb.friction), e = std::sqrt(ma.restitution * mb.restitution);
-      for (const auto& o : overrides)
-        if ((o.a == int(a) && o.b == int(b)) || (o.a == int(b) && o.b == int(a))) {
-          mu = o.friction;
-          e = o.restitution;
-        }
-      double kn = 0;
-      if (ma.linear_stiffness > 0 && mb.linear_stiffness > 0)
-        kn = ma.linear_stiffness * mb.linear_stiffness / (ma.linear_stiffness + mb.linear_stiffness);
-      table[a * nm + b] = {T(effective_modulus(ma, mb)),
-                           T(effective_shear_modulus(ma, mb)),
-                           T(mu),
-                           T(0.5 * (ma.rolling_friction + mb.rolling_friction)),
-                           T(Law::damping_for_restitution(e)),
-                           T(e),
-                           T(kn),
-                           T(0.5 * (ma.linear_shear_ratio + mb.linear_shear_ratio))};
+      table[a * nm + b] = Law::mix(ma, mb, choose_pair(ma, mb, a, b, overrides)).template as<T>();
     }
   return table;
 }

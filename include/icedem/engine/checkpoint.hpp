@@ -355,7 +355,7 @@ struct Checkpoint {
     mix_v3(vb.normal);
     if (s.settings_.bonds_form_at_release) mix_value(s.settings_.bonds_form_at_release);  // older files: false
     mix_all(s.elements_.water_cell);
-    mix_all(s.pair_table_);  // every material pair's law constants (PairMaterial: scalars only)
+    mix_all(s.pair_table_);  // every material pair's law constants (Law::Pair: scalars only)
     if constexpr (BondLaw::enabled) mix_value(s.bond_params_);  // ParallelBond::Params: scalars only
     mix_all(s.walls_.motion);
     mix_all(s.walls_.material);

@@ -88,7 +88,7 @@ struct SetPrescribedVelocity {
 /// they are apart). Shared by ContactPass and by BondPass for the pairs of broken bonds.
 template <class Shape, class Law, class T>
 ICEDEM_HD ICEDEM_INLINE void element_contact(const ElementView<T>& e, Index i, Index j, typename Law::History& history,
-                                             const MaterialTable<T>& materials, const Law& law, T dt,
+                                             const MaterialTable<Law, T>& materials, const Law& law, T dt,
                                              const PairOut<T>& out, PairIndex p) {
   const auto pc = Shape::pair_contact(e.x[i], e.radius[i], e.mass[i], e.x[j], e.radius[j], e.mass[j]);
   if (pc.geometry.overlap <= T(0)) {
@@ -121,7 +121,7 @@ template <class Shape, class Law, class T>
 ICEDEM_HD ICEDEM_INLINE void element_contacts(const ElementView<T>& e, const typename Shape::Geometry* geometry,
                                               const shapes::table_view_t<Shape>& table, Index i, Index j,
                                               neighbor::KeyedHistory<typename Law::History>* slots,
-                                              const MaterialTable<T>& materials, const Law& law, T dt,
+                                              const MaterialTable<Law, T>& materials, const Law& law, T dt,
                                               const PairOut<T>& out, shapes::PairStatus<T>* status, PairIndex p) {
   constexpr int K = Shape::max_contacts_per_pair;
   using Slot = neighbor::KeyedHistory<typename Law::History>;
@@ -171,7 +171,7 @@ struct ContactPass {
   using Slot = std::conditional_t<K == 1, typename Law::History, neighbor::KeyedHistory<typename Law::History>>;
   ElementView<T> e;
   PairView<Slot> pairs;
-  MaterialTable<T> materials;
+  MaterialTable<Law, T> materials;
   PairOut<T> out;
   T dt;
   Law law;
@@ -198,7 +198,7 @@ struct BondPass {
   ElementView<T> e;
   BondView<typename BondLaw::State, typename Law::History, T> bonds;
   typename BondLaw::Params params;
-  MaterialTable<T> materials;
+  MaterialTable<Law, T> materials;
   PairOut<T> out;
   std::uint32_t step;
   T dt;

@@ -342,8 +342,8 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
   std::vector<Geometry> h_geometry_;
   std::vector<math::Quat<T>> h_q_;
   std::size_t geometry_rows_ = 0;
-  vec<unsigned> moved_ = vec<unsigned>(1, 0u);  // raised by DriftPass: lists need a rebuild
-  vec<contact::PairMaterial<T>> pair_table_;
+  vec<unsigned> moved_ = vec<unsigned>(1, 0u);      // raised by DriftPass: lists need a rebuild
+  vec<typename Law::template Pair<T>> pair_table_;  // the contact law's constants per material pair
   unsigned n_materials_ = 0;
   neighbor::CellIndex<Backend, T> cells_;
   detail::ContactColumns<Backend, PairSlot, T> contacts_;

@@ -368,7 +368,7 @@ class Simulation : public SimulationQueries<P> {
 
   /// The law constants of every material pair, uploaded; returns the host table the time step
   /// is chosen from (no copy back from the backend).
-  std::vector<contact::PairMaterial<T>> build_pair_table() {
+  std::vector<typename Law::template Pair<T>> build_pair_table() {
     auto table = contact::pair_table<Law, T>(materials_, overrides_);
     pair_table_ = table;
     n_materials_ = static_cast<unsigned>(materials_.size());
@@ -376,7 +376,7 @@ class Simulation : public SimulationQueries<P> {
   }
 
   void choose_time_step(const std::vector<T>& body_mass, const std::vector<T>& inv_inertia,
-                        const std::vector<contact::PairMaterial<T>>& pair_table) {
+                        const std::vector<typename Law::template Pair<T>>& pair_table) {
     // Several points of one pair act in parallel on the pair (stiffness up to K k), and a point
     // at arm a off the centroid of a rigid body of mass m and smallest principal moment I_min
     // moves with the effective mass m / (1 + m a^2 / I_min) (1/m_eff = 1/m + (a x n) I^-1 (a x n),
@@ -596,7 +596,7 @@ class Simulation : public SimulationQueries<P> {
     walls_.torque.resize(nq);
   }
 
-  detail::MaterialTable<T> material_table() { return {.pairs = detail::raw(pair_table_), .n = n_materials_}; }
+  detail::MaterialTable<Law, T> material_table() { return {.pairs = detail::raw(pair_table_), .n = n_materials_}; }
 
   /// The force passes of one step: contacts, bonds, walls, then every element gathers its
   /// forces and finishes the step (engine/passes.hpp, wall_pass.hpp, element_pass.hpp).

@@ -23,10 +23,10 @@ namespace icedem::detail {
 
 /// What the critical step depends on, host copies as built (masses and inverse inertias per
 /// element, the material pair table, wall materials, bonds).
-template <class BondParams, class T>
+template <class Law, class BondParams, class T>
 struct TimeStepInputs {
   const std::vector<contact::Material>& materials;
-  const std::vector<contact::PairMaterial<T>>& pair_table;
+  const std::vector<typename Law::template Pair<T>>& pair_table;  // the law's constants, as the kernels read them
   const std::vector<unsigned>& element_material;
   const std::vector<unsigned>& wall_material;
   const std::vector<math::Vec3<T>>& x;
@@ -48,7 +48,7 @@ struct CriticalStep {
 /// they can meet, and for bonds 2 / omega_max of the bonded network (damped: Hughes 1987),
 /// omega_max^2 the largest eigenvalue of M^-1 K by power iteration through the bond law.
 template <class Law, class BondLaw, class BondParams, class T>
-CriticalStep critical_step(const TimeStepInputs<BondParams, T>& in) {
+CriticalStep critical_step(const TimeStepInputs<Law, BondParams, T>& in) {
   using BondState = typename BondLaw::State;
   double crit = std::numeric_limits<double>::infinity();
   std::string limit;
@@ -63,9 +63,8 @@ CriticalStep critical_step(const TimeStepInputs<BondParams, T>& in) {
     for (unsigned m = 0; m < in.materials.size(); ++m)
       for (bool wall : {false, true}) {
         if (!(wall ? wall_mat[m] : elem_mat[m])) continue;
-        const auto& pt = table[in.element_material[k] * n_materials + m];
-        const contact::PairMaterial<double> pm{pt.e_star,  pt.g_star,      pt.friction,  pt.rolling,
-                                               pt.damping, pt.restitution, pt.kn_linear, pt.kt_ratio};
+        // The kernels' constants (rounded to T), back in double.
+        const auto pm = table[in.element_material[k] * n_materials + m].template as<double>();
         // The contact's dashpot shortens its step as any damped oscillator's (Hughes 1987,
         // sec. 9.1): by sqrt(1 + zeta^2) - zeta, 0.43 at e = 1e-4 for the linear law.
         const double zeta = Law::damping_ratio(pm);

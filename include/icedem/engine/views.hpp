@@ -33,12 +33,13 @@ struct ElementView {
 };
 
 /// The contact law's constants of every pair of materials (a material with itself too), as the
-/// kernels read them: row a, column b.
-template <class T>
+/// kernels read them (the law's own Pair, mixed on the host): row a, column b.
+template <class Law, class T>
 struct MaterialTable {
-  const contact::PairMaterial<T>* pairs;
+  using Pair = typename Law::template Pair<T>;
+  const Pair* pairs;
   unsigned n;
-  ICEDEM_HD const contact::PairMaterial<T>& operator()(unsigned a, unsigned b) const { return pairs[a * n + b]; }
+  ICEDEM_HD const Pair& operator()(unsigned a, unsigned b) const { return pairs[a * n + b]; }
 };
 
 /// Pair results, stored once per pair and gathered by both ends. Only i's torque is stored:

@@ -24,7 +24,7 @@ template <class Shape, class Law, class T>
 struct WallPass {
   ElementView<T> e;
   WallView<T, typename Law::History> walls;
-  MaterialTable<T> materials;
+  MaterialTable<Law, T> materials;
   T time;
   T dt;
   Law law;
