@@ -15,3 +15,33 @@ target_link_libraries(peer_bonded_block PRIVATE icedem::icedem)
 if(ICEDEM_HAVE_OPENMP)
   target_link_libraries(peer_bonded_block PRIVATE icedem::omp)
 endif()
+# Peer comparison, problem A (granular Hertz-Mindlin settle; shared/peers): Serial and, with OpenMP, Omp.
+add_executable(peer_granular peer_granular.cpp)
+target_link_libraries(peer_granular PRIVATE icedem::icedem)
+if(ICEDEM_HAVE_OPENMP)
+  target_link_libraries(peer_granular PRIVATE icedem::omp)
+endif()
+if(ICEDEM_BUILD_TESTS)
+  # Only that it works (a benchmark, not a timed test): N = 500, 50 steps, one sane RESULT line.
+  set(_peer_a_line "RESULT peer=icedem problem=granular backend=%s N=500 threads=[0-9]+ steps=50 .*particle_steps_per_s=[0-9.]+e\\+[0-9]+ .*contacts_per_sphere=[0-9.]+ .*ke_J=[0-9.e+-]+")
+  string(REPLACE "%s" "serial" _peer_a_serial "${_peer_a_line}")
+  add_test(NAME bench_peer_granular_smoke COMMAND peer_granular 500 50 serial)
+  set_tests_properties(bench_peer_granular_smoke PROPERTIES PASS_REGULAR_EXPRESSION "${_peer_a_serial}")
+  if(ICEDEM_HAVE_OPENMP)
+    string(REPLACE "%s" "omp" _peer_a_omp "${_peer_a_line}")
+    add_test(NAME bench_peer_granular_smoke_omp COMMAND peer_granular 500 50 omp)
+    set_tests_properties(bench_peer_granular_smoke_omp PROPERTIES PASS_REGULAR_EXPRESSION "${_peer_a_omp}"
+                                                                  ENVIRONMENT "OMP_NUM_THREADS=2")
+  endif()
+  # The port of gen.granular(): its last sphere at N = 500, gen.py's doubles to 17 digits.
+  add_test(NAME bench_peer_granular_initial_state COMMAND peer_granular --dump 500)
+  set_tests_properties(bench_peer_granular_initial_state PROPERTIES PASS_REGULAR_EXPRESSION
+    "\n0.095983443015750292 0.09595033369251782 0.045449999999999997 -0.042615887861807158 0.014138684416628633 0.024505379469326322\n")
+  # Against gen.py itself where the peers' folder and Python are there.
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  set(_peer_gen "${PROJECT_SOURCE_DIR}/../shared/peers/common/gen.py")
+  if(Python3_Interpreter_FOUND AND EXISTS "${_peer_gen}")
+    add_test(NAME bench_peer_granular_matches_gen_py
+             COMMAND ${PROJECT_SOURCE_DIR}/bench/peer/check_gen_a.sh $<TARGET_FILE:peer_granular> ${_peer_gen} 500 4000)
+  endif()
+endif()
