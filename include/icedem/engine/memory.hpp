@@ -113,31 +113,35 @@ inline std::optional<double> available_device_bytes() {
   return std::nullopt;
 }
 
-/// The refusal for a model of `needed` device bytes on a device with `available` free bytes, or
-/// none when it fits (or available is unknown).
-inline std::optional<std::string> device_memory_shortfall(double needed, std::optional<double> available,
-                                                          const std::string& what, const std::string& advice) {
+namespace detail {
+/// "the model needs about X GB of <memory> (what), <has> Y GB <where>; advice", or none when
+/// `needed` fits `available` (or available is unknown).
+inline std::optional<std::string> shortfall(double needed, std::optional<double> available, const std::string& what,
+                                            const std::string& advice, const char* memory, const char* has,
+                                            const char* where) {
   if (!available || !(needed > *available)) return std::nullopt;
-  char b[160];
-  std::snprintf(b, sizeof b, "the model needs about %.3g GB of device memory (", needed / 1e9);
+  char b[200];
+  std::snprintf(b, sizeof b, "the model needs about %.3g GB of %s (", needed / 1e9, memory);
   std::string m = b;
   m += what;
-  std::snprintf(b, sizeof b, "), the GPU has %.3g GB free (cudaMemGetInfo); ", *available / 1e9);
+  std::snprintf(b, sizeof b, "), %s %.3g GB %s; ", has, *available / 1e9, where);
   return m + b + advice;
 }
+}  // namespace detail
 
 /// The refusal for a model of `needed` host bytes on a machine with `available` bytes, or none
 /// when it fits (or available is unknown): "the model needs about X GB of host memory (what),
 /// this machine has Y GB available; advice".
 inline std::optional<std::string> memory_shortfall(double needed, std::optional<double> available,
                                                    const std::string& what, const std::string& advice) {
-  if (!available || !(needed > *available)) return std::nullopt;
-  char b[160];
-  std::snprintf(b, sizeof b, "the model needs about %.3g GB of host memory (", needed / 1e9);
-  std::string m = b;
-  m += what;
-  std::snprintf(b, sizeof b, "), this machine has %.3g GB available (MemAvailable, /proc/meminfo); ", *available / 1e9);
-  return m + b + advice;
+  return detail::shortfall(needed, available, what, advice, "host memory", "this machine has",
+                           "available (MemAvailable, /proc/meminfo)");
+}
+
+/// The same for `needed` device bytes on a GPU with `available` free bytes.
+inline std::optional<std::string> device_memory_shortfall(double needed, std::optional<double> available,
+                                                          const std::string& what, const std::string& advice) {
+  return detail::shortfall(needed, available, what, advice, "device memory", "the GPU has", "free (cudaMemGetInfo)");
 }
 
 /// Throws Error (std::invalid_argument, or a program's parameter error) with memory_shortfall's
