@@ -153,7 +153,7 @@ struct Checkpoint {
     auto woff = a.array<PairIndex>("wall_offset", n + 1);
     auto wtri = a.array<unsigned>("wall_triangle");
     const std::int64_t nq = static_cast<std::int64_t>(wtri.size());
-    auto whist = a.array<History>("wall_history", nq * Sim::wall_slots);
+    auto whist = a.array<typename Sim::WallSlot>("wall_history", nq * Sim::wall_slots);
     auto wf = a.array<V3>("wall_force", nq), wm = a.array<V3>("wall_moment", nq), wt = a.array<V3>("wall_torque", nq);
     a.finish();
 

@@ -54,8 +54,10 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
   /// Contact points of one element pair, each with its own history slot (keyed when K > 1).
   static constexpr int contacts_per_pair = Shape::max_contacts_per_pair;
   using PairSlot = std::conditional_t<contacts_per_pair == 1, History, neighbor::KeyedHistory<History>>;
-  /// History slots per element-wall row: one per wall sphere of the shape (shapes::wall_spheres_of).
-  static constexpr int wall_slots = shapes::wall_spheres_of<Shape>();
+  /// History slots per element-wall row (shapes::wall_slots_of): one per wall sphere of the
+  /// shape, or K keyed slots of a shape that meets walls by its features (a polyhedron).
+  static constexpr int wall_slots = shapes::wall_slots_of<Shape>();
+  using WallSlot = std::conditional_t<shapes::wall_features_of<Shape>(), neighbor::KeyedHistory<History>, History>;
   using BondState = typename BondLaw::State;
   using BondParams = typename BondLaw::Params;
   template <class U>
@@ -165,6 +167,14 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
     return detail::deterministic_reduce<Backend>(src, nq, WallLoad<T>{}, detail::AddWallLoads<T>{}, wall_scratch_);
   }
   const std::string& wall_name(unsigned wall) const { return wall_info_.at(wall).name; }
+  /// Element-wall contact points held at the last force pass (the keyed wall slots of a shape
+  /// that meets walls by its features, shapes::wall_features_of; a host copy: tests, probes).
+  std::size_t wall_contact_points() const requires(shapes::wall_features_of<Shape>()) {
+    const auto h = detail::to_host(walls_.history);
+    std::size_t n = 0;
+    for (const auto& s : h) n += s.key != 0u ? 1u : 0u;
+    return n;
+  }
   /// Current placement of a wall's triangles (output).
   std::vector<Triangle<T>> wall_triangles(unsigned wall) const {
     const auto all = detail::to_host(walls_.current);
@@ -364,7 +374,7 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
   typename ColumnsOf<Shape>::host h_table_;
   typename ColumnsOf<Shape>::backend table_;
   detail::BondColumns<Backend, BondState, History, T> bonds_;
-  detail::WallColumns<Backend, History, T> walls_;
+  detail::WallColumns<Backend, WallSlot, T> walls_;
 
   // reduction scratch
   mutable vec<T> scalar_scratch_;

@@ -55,6 +55,7 @@ class Simulation : public SimulationQueries<P> {
   using typename Base::Shape, typename Base::Law, typename Base::BondLaw, typename Base::Integrator,
       typename Base::Backend, typename Base::T, typename Base::V3, typename Base::History, typename Base::Geometry,
       typename Base::PairSlot, typename Base::BondState, typename Base::BondParams, typename Base::TableView;
+  using typename Base::WallSlot;
 
   explicit Simulation(Settings<T> settings = {}) : Base(settings) {}
 
@@ -523,12 +524,12 @@ class Simulation : public SimulationQueries<P> {
     launch(n_, detail::FillWallCandidates<T>{scan, detail::raw(walls_.offset), detail::raw(walls_.triangle)});
     walls_.history.resize(std::size_t(nq) * wall_slots);
     if (walls_.old_offset.size() == walls_.offset.size()) {
-      launch(n_, neighbor::CarryHistory<History, wall_slots>{.new_offset = detail::raw(walls_.offset),
-                                                             .new_partner = detail::raw(walls_.triangle),
-                                                             .new_history = detail::raw(walls_.history),
-                                                             .old_offset = detail::raw(walls_.old_offset),
-                                                             .old_partner = detail::raw(walls_.old_triangle),
-                                                             .old_history = detail::raw(walls_.old_history)});
+      launch(n_, neighbor::CarryHistory<WallSlot, wall_slots>{.new_offset = detail::raw(walls_.offset),
+                                                              .new_partner = detail::raw(walls_.triangle),
+                                                              .new_history = detail::raw(walls_.history),
+                                                              .old_offset = detail::raw(walls_.old_offset),
+                                                              .old_partner = detail::raw(walls_.old_triangle),
+                                                              .old_history = detail::raw(walls_.old_history)});
     }
     walls_.force.resize(nq);
     walls_.moment.resize(nq);

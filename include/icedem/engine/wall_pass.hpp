@@ -2,7 +2,9 @@
 // Element-wall contacts: the candidate scan at a rebuild and the contact pass of each step.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 #include "icedem/contact/concepts.hpp"
 #include "icedem/core/types.hpp"
@@ -10,7 +12,9 @@
 #include "icedem/engine/views.hpp"
 #include "icedem/engine/wall_grid.hpp"
 #include "icedem/engine/walls.hpp"
+#include "icedem/neighbor/history.hpp"
 #include "icedem/shapes/concepts.hpp"
+#include "icedem/shapes/polyhedron_contact.hpp"
 #include "icedem/shapes/sphere.hpp"
 #include "icedem/shapes/triangle.hpp"
 
@@ -22,15 +26,18 @@ namespace icedem::detail {
 /// would raise the registers of every element's gather (measured 128 per thread with them).
 template <class Shape, class Law, class T>
 struct WallPass {
+  /// A shape that meets walls by its features (shapes::wall_features_of) keys its K slots per row.
+  static constexpr bool featured = shapes::wall_features_of<Shape>();
+  using Slot = std::conditional_t<featured, neighbor::KeyedHistory<typename Law::History>, typename Law::History>;
   ElementView<T> e;
-  WallView<T, typename Law::History> walls;
+  WallView<T, Slot> walls;
   MaterialTable<T> materials;
   T time;
   T dt;
   Law law;
-  const typename Shape::Geometry* geometry = nullptr;             // oriented shapes: their rows
-  shapes::table_view_t<Shape> table{};                            // the shape's table (shapes::TabledShape)
-  static constexpr int slots = shapes::wall_spheres_of<Shape>();  // history slots per row
+  const typename Shape::Geometry* geometry = nullptr;           // oriented shapes: their rows
+  shapes::table_view_t<Shape> table{};                          // the shape's table (shapes::TabledShape)
+  static constexpr int slots = shapes::wall_slots_of<Shape>();  // history slots per row
 
   /// The contact of row entry q (closest point `point`, squared distance d2, on `feature`) is
   /// dropped when its point also lies on another touching triangle o that reaches the sphere
@@ -121,10 +128,196 @@ struct WallPass {
   }
 
   ICEDEM_HD void operator()(Index i) const {
-    if constexpr (Shape::oriented)
+    if constexpr (featured)
+      faceted(i);
+    else if constexpr (Shape::oriented)
       oriented(i);
     else
       sphere(i);
+  }
+
+  /// The mesh around row q's triangle as shapes::polyhedron_triangle_contacts asks of it
+  /// (shapes::WallMesh), answered from the element's other rows [begin, end): every triangle
+  /// that holds a feature within the core's reach is a row (the scan takes all triangles within
+  /// the bounding radius + skin). Two triangles share a vertex where their vertices coincide
+  /// within 1e-6 of the element's bounding radius (as `shadower`'s "lies on"); `tol` is the
+  /// shapes' region tolerance.
+  struct RowMesh {
+    const WallPass* pass;
+    PairIndex q, begin, end;
+    Triangle<T> tri;
+    T on2;  // (1e-6 bounding radius)^2, m^2
+
+    ICEDEM_HD static math::Vec3<T> corner(const Triangle<T>& t, int k) { return k == 0 ? t.a : (k == 1 ? t.b : t.c); }
+    ICEDEM_HD Triangle<T> row(PairIndex o) const { return pass->walls.triangles[pass->walls.triangle[o]]; }
+    /// The corner of t at p (0, 1, 2), or -1.
+    ICEDEM_HD int corner_at(const Triangle<T>& t, const math::Vec3<T>& p) const {
+      for (int k = 0; k < 3; ++k)
+        if (math::norm2(corner(t, k) - p) <= on2) return k;
+      return -1;
+    }
+    /// Edge k (corner k to corner k + 1): outside every triangle holding it, not flat, and this
+    /// row the lowest that holds it.
+    ICEDEM_HD bool edge(int k, const math::Vec3<T>& u) const {
+      constexpr T tol = shapes::polyhedron_region_tol<T>;
+      const math::Vec3<T> va = corner(tri, k), vb = corner(tri, (k + 1) % 3);
+      const math::Vec3<T> d = vb - va;
+      const math::Vec3<T> n = math::cross(tri.b - tri.a, tri.c - tri.a);
+      for (PairIndex o = begin; o < end; ++o) {
+        if (o == q) continue;
+        const Triangle<T> t = row(o);
+        const int ia = corner_at(t, va), ib = corner_at(t, vb);
+        if (ia < 0 || ib < 0 || ia == ib) continue;
+        const math::Vec3<T> w = corner(t, 3 - ia - ib) - va;  // its third corner
+        // Flat: the third corner in this triangle's plane (within tol of its distance): one face.
+        if (std::abs(math::dot(n, w)) <= tol * math::norm(n) * math::norm(w)) return false;
+        if (o < q) return false;
+        const math::Vec3<T> t_in = w - d * (math::dot(w, d) / math::dot(d, d));  // into the neighbour
+        if (math::dot(u, t_in) > tol * math::norm(t_in)) return false;
+      }
+      return true;
+    }
+    /// Vertex k: strictly inside its normal cone over every triangle holding it, this row the
+    /// lowest that holds it.
+    ICEDEM_HD bool vertex(int k, const math::Vec3<T>& u) const {
+      constexpr T tol = shapes::polyhedron_region_tol<T>;
+      const math::Vec3<T> v = corner(tri, k);
+      for (PairIndex o = begin; o < end; ++o) {
+        const Triangle<T> t = o == q ? tri : row(o);
+        const int j = o == q ? k : corner_at(t, v);
+        if (j < 0) continue;
+        if (o < q) return false;
+        for (int s = 1; s < 3; ++s) {
+          const math::Vec3<T> w = corner(t, (j + s) % 3) - v;
+          if (!(math::dot(u, w) < -tol * math::norm(w))) return false;
+        }
+      }
+      return true;
+    }
+    /// A core vertex p over face `side` at plane distance h (m), foot `foot`: kept unless a
+    /// coplanar row whose face prism holds p reaches it no farther (distance, then row).
+    ICEDEM_HD bool face(int, const math::Vec3<T>& p, const math::Vec3<T>&, T h) const {
+      constexpr T tol = shapes::polyhedron_region_tol<T>;
+      const math::Vec3<T> cq = math::cross(tri.b - tri.a, tri.c - tri.a);
+      const math::Vec3<T> n = cq / math::norm(cq);  // a degenerate triangle has no contacts to ask about
+      for (PairIndex o = begin; o < end; ++o) {
+        if (o == q) continue;
+        const Triangle<T> t = row(o);
+        const math::Vec3<T> cn = math::cross(t.b - t.a, t.c - t.a);
+        const T cl = math::norm(cn);
+        if (!(cl > T(0))) continue;
+        const math::Vec3<T> no = cn / cl;
+        if (!(std::abs(math::dot(n, no)) >= T(1) - tol)) continue;
+        const T ho = std::abs(math::dot(no, p - t.a));
+        if (!(ho < h || (ho == h && o < q))) continue;
+        if (std::abs(ho - h) > tol * (h + math::norm(p - t.a))) continue;  // parallel, not coplanar
+        bool inside = true;
+        for (int k = 0; k < 3 && inside; ++k) {
+          const math::Vec3<T> w0 = corner(t, k), dd = corner(t, (k + 1) % 3) - w0;
+          inside = math::dot(p - w0, math::cross(no, dd)) >= -tol * math::dot(dd, dd);
+        }
+        if (inside) return false;
+      }
+      return true;
+    }
+  };
+
+  /// The points of row q (Shape::wall_contacts against its triangle and the mesh of the rows).
+  template <class Emit>
+  ICEDEM_HD shapes::PairStatus<T> row_contacts(const shapes::Body<T, typename Shape::Geometry>& body, T r2, PairIndex q,
+                                               PairIndex begin, PairIndex end, Emit&& emit) const {
+    const Triangle<T> tri = walls.triangles[walls.triangle[q]];
+    const RowMesh mesh{this, q, begin, end, tri, r2 * T(1e-12)};
+    return shapes::wall_contacts_of<Shape>(table, body, tri.a, tri.b, tri.c, mesh, emit);
+  }
+
+  /// A shape that meets walls by its features: the keyed points of each row
+  /// (Shape::wall_contacts), each with the history its key held at the last step, summed in
+  /// emission order into the row's outputs, the arm from the centroid. A core vertex sliding
+  /// from a triangle onto a coplanar one (one face of the mesh) keeps its spring: before the
+  /// law runs, the history of a vertex-face key that its row no longer emits moves to the row
+  /// that now emits the vertex's face point (the hand-over of the sphere path), into a free slot.
+  ICEDEM_HD void faceted(Index i) const {
+    constexpr int K = slots;
+    const PairIndex begin = walls.offset[i], end = walls.offset[i + 1];
+    if (begin == end) return;
+    const math::Vec3<T> x = e.x[i], v = e.v[i], w = e.w[i];
+    const T m = e.mass[i];
+    const shapes::Body<T, typename Shape::Geometry> body{x, e.q[i], geometry[i], m};
+    const T rr = shapes::bounding_radius_of<Shape>(table, geometry[i]);
+    const T r2 = rr * rr;  // the vertex-matching scale (1e-6 of the bounding radius)
+    auto slot = [&](PairIndex q, int k) -> Slot& { return walls.history[std::size_t(q) * K + k]; };
+    auto vertex_face_of = [](unsigned key) {
+      return shapes::polyhedron_key_kind(key) == shapes::FeaturePair::vertex_face;
+    };
+    for (PairIndex q = begin; q < end; ++q) {
+      bool held = false;
+      for (int k = 0; k < K; ++k) held = held || (slot(q, k).key != 0u && vertex_face_of(slot(q, k).key - 1u));
+      if (!held) continue;
+      unsigned now[K];
+      int n_now = 0;
+      row_contacts(body, r2, q, begin, end,
+                   [&](unsigned key, const contact::ContactGeometry<T>&, const math::Vec3<T>&) {
+                     if (n_now < K) now[n_now++] = key + 1u;
+                   });
+      for (int k = 0; k < K; ++k) {
+        const unsigned key = slot(q, k).key;
+        if (key == 0u || !vertex_face_of(key - 1u)) continue;
+        bool kept = false;
+        for (int j = 0; j < n_now; ++j) kept = kept || now[j] == key;
+        if (kept) continue;
+        const Index vertex = shapes::polyhedron_key_id_a(key - 1u);
+        for (PairIndex o = begin; o < end; ++o) {
+          if (o == q) continue;
+          unsigned to = 0u;
+          row_contacts(body, r2, o, begin, end,
+                       [&](unsigned ko, const contact::ContactGeometry<T>&, const math::Vec3<T>&) {
+                         if (vertex_face_of(ko) && shapes::polyhedron_key_id_a(ko) == vertex) to = ko + 1u;
+                       });
+          if (to == 0u) continue;
+          int free = -1;
+          for (int j = 0; j < K; ++j) {
+            if (slot(o, j).key == to) free = -2;
+            if (free == -1 && slot(o, j).key == 0u) free = j;
+          }
+          if (free >= 0) slot(o, free) = Slot{slot(q, k).history, to};
+          slot(q, k) = Slot{};
+          break;
+        }
+      }
+    }
+    for (PairIndex q = begin; q < end; ++q) {
+      const unsigned tri_id = walls.triangle[q];
+      const unsigned wall = walls.wall_of[tri_id];
+      const WallMotion<T> motion = walls.motion[wall];
+      const auto& pm = materials(e.material[i], walls.wall_material[wall]);
+      Slot old[K], next[K];
+      for (int k = 0; k < K; ++k) old[k] = slot(q, k);
+      int n = 0;
+      math::Vec3<T> force{}, moment{}, torque{};
+      row_contacts(body, r2, q, begin, end,
+                   [&](unsigned key, const contact::ContactGeometry<T>& g, const math::Vec3<T>& point) {
+                     if (n == K || !(g.overlap > T(0))) return;
+                     typename Law::History h{};
+                     for (int k = 0; k < K; ++k)
+                       if (old[k].key == key + 1u) {
+                         h = old[k].history;
+                         break;
+                       }
+                     const math::Vec3<T> arm = point - x;
+                     const contact::RelativeMotion<T> rel{motion.velocity_at(point, time) - (v + math::cross(w, arm)),
+                                                          motion.angular_velocity_at(time) - w};
+                     const contact::ContactForce<T> cf = law(pm, g, rel, h, dt);
+                     next[n++] = Slot{h, key + 1u};
+                     force -= cf.force;
+                     moment += math::cross(point - motion.pivot_at(time), -cf.force) - cf.moment;
+                     torque += math::cross(arm, cf.force) + cf.moment;
+                   });
+      for (int k = 0; k < K; ++k) slot(q, k) = next[k];
+      walls.wall_force[q] = force;
+      walls.wall_moment[q] = moment;
+      walls.element_torque[q] = torque;
+    }
   }
 
   /// A sphere: its centre against the rows.

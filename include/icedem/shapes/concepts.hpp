@@ -195,4 +195,35 @@ constexpr int wall_spheres_of() {
     return 1;
 }
 
+/// Whether a shape meets wall triangles by its own features (`S::wall_features` true, the contact
+/// points of `S::wall_contacts(view, Body, a, b, c, mesh, emit)`: a polyhedron's vertices, edges
+/// and faces against the triangle's and the mesh's, shapes/polyhedron_wall.hpp) instead of wall
+/// spheres. Its rows then hold max_contacts_per_pair keyed history slots (neighbor::KeyedHistory).
+template <class S>
+constexpr bool wall_features_of() {
+  if constexpr (requires { S::wall_features; })
+    return S::wall_features;
+  else
+    return false;
+}
+/// History slots per element-wall row: the shape's K keyed slots when it meets walls by its
+/// features, else one per wall sphere.
+template <class S>
+constexpr int wall_slots_of() {
+  if constexpr (wall_features_of<S>())
+    return S::max_contacts_per_pair;
+  else
+    return wall_spheres_of<S>();
+}
+/// The contact points of a body with wall triangle (a, b, c) of `mesh` (Shape::wall_contacts),
+/// and the row's PairStatus.
+template <class S, class BodyT, class V, class Mesh, class Emit>
+ICEDEM_HD PairStatus<typename S::scalar> wall_contacts_of(const table_view_t<S>& t, const BodyT& body, const V& a,
+                                                          const V& b, const V& c, const Mesh& mesh, Emit&& emit) {
+  if constexpr (TabledShape<S>)
+    return S::wall_contacts(t, body, a, b, c, mesh, emit);
+  else
+    return S::wall_contacts(body, a, b, c, mesh, emit);
+}
+
 }  // namespace icedem::shapes

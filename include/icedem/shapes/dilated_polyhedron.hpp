@@ -5,8 +5,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <stdexcept>
-#include <string>
 #include <utility>
 
 #include "icedem/contact/concepts.hpp"
@@ -16,6 +14,7 @@
 #include "icedem/math/vec3.hpp"
 #include "icedem/shapes/concepts.hpp"
 #include "icedem/shapes/polyhedron_contact.hpp"
+#include "icedem/shapes/polyhedron_wall.hpp"
 
 namespace icedem::shapes {
 
@@ -158,13 +157,16 @@ struct PolyhedronColumns {
 /// centroid and principal axes) depends on r, so a row with an r of its own would put the mass
 /// frame off its core. K = max_contacts_per_pair points per pair, the deepest kept and the rest
 /// counted (polyhedron_contacts: two hexagonal floes face on, turned 30 degrees, touch in the 12
-/// crossings of their edges). Walls meet its core's vertices dilated by r (wall_spheres, one
-/// history slot each per wall row; a core's edges and faces against the mesh are the
-/// broken-ice issue's next step: a floe's face on a wall's vertex is not felt). Its water is the
+/// crossings of their edges). Walls meet the dilated core itself (wall_features,
+/// polyhedron_triangle_contacts): core vertices on the mesh's faces, core edges on its edges,
+/// mesh vertices and edges in the core's faces and edges, each point keyed by its feature pair
+/// with its own history slot, K slots per wall row; coplanar triangles act as one face and a
+/// shared edge or vertex is found once (engine/wall_pass.hpp's mesh of the element's rows). Its
+/// water is the
 /// core's faces moved out by r (the buoyant hull), its buoyancy scaled by V / V_hull: exact at
 /// a level draft of a prism floe and at full submersion (the model; the rounded edges'
 /// deficit is spread over the hull).
-template <class T, int K = 16, int WallSpheres = 32>
+template <class T, int K = 16>
 struct DilatedPolyhedron {
   using scalar = T;
   /// The row of an element: the index of its table entry.
@@ -173,8 +175,13 @@ struct DilatedPolyhedron {
   };
   static constexpr int max_contacts_per_pair = K;
   static constexpr bool oriented = true;
-  /// The most vertices of a core, each a wall sphere with its history slot per wall row.
-  static constexpr int wall_spheres = WallSpheres;
+  /// Walls meet the core's features (wall_contacts), K keyed slots per wall row: a triangle and a
+  /// convex face lying on it touch in at most the face's corners inside the triangle, the
+  /// triangle's 3 corners inside the face and the 6 crossings of its 3 edges with the face's
+  /// boundary (a line crosses a convex loop twice); on a flat mesh only the corners count (its
+  /// edges are no features), 6 to 8 for the Voronoi floes of geometry/floe_field.hpp. The K = 16
+  /// of the pairs covers a hexagonal floe on a convex facet (6 + 3 + 6), the deepest kept beyond.
+  static constexpr bool wall_features = true;
 
   using TableView = PolyhedronTableView<T>;
   template <template <class> class Vec>
@@ -186,14 +193,9 @@ struct DilatedPolyhedron {
     /// Appends a core framed by geometry::frame_core (geometry/core_table.hpp): its packed arrays
     /// in the body frame, its radius, dilated volume, principal moments per unit density,
     /// bounding radius and buoyant hull. Read by member name: a law never includes geometry.
-    /// Returns the row of an element of this core. Throws std::invalid_argument for a core of
-    /// more vertices than wall_spheres.
+    /// Returns the row of an element of this core.
     template <class Framed>
     Geometry add(const Framed& f) {
-      if (f.core.vertices.size() > static_cast<std::size_t>(WallSpheres))
-        throw std::invalid_argument("DilatedPolyhedron::Table::add: a core of " +
-                                    std::to_string(f.core.vertices.size()) + " vertices; allowed: at most " +
-                                    std::to_string(WallSpheres) + " (its wall spheres, the shape's WallSpheres)");
       auto& c = *this;
       if (c.vertex_first.empty()) {
         for (auto* first : {&c.vertex_first, &c.face_first, &c.loop_first, &c.edge_first, &c.hull_vertex_first,
@@ -266,14 +268,22 @@ struct DilatedPolyhedron {
     return out;
   }
 
-  /// The core's vertices dilated by r (centre m, radius m), keyed by vertex: a prism floe on a
-  /// flat wall stands on the vertices of its bottom face.
-  template <class Emit>
-  ICEDEM_HD static void wall_contact_spheres(const TableView& t, const Body<T, Geometry>& b, Emit&& emit) {
-    const Index c = b.geometry.core;
-    const T r = t.radius[c];
-    for (Index k = t.vertex_first[c]; k < t.vertex_first[c + 1]; ++k)
-      emit(static_cast<unsigned>(k - t.vertex_first[c]), b.x + math::rotate(b.q, t.vertices[k]), r);
+  /// Contact points of body b with wall triangle (ta, tb, tc) (world, m) of `mesh`
+  /// (polyhedron_triangle_contacts: keyed feature pairs, ascending keys, the K deepest kept),
+  /// each with its unit normal from the core toward the wall, R* = r and the element's mass.
+  /// Returns the row's PairStatus as pair_contacts does (depth over r).
+  template <class Mesh, class Emit>
+  ICEDEM_HD static PairStatus<T> wall_contacts(const TableView& t, const Body<T, Geometry>& b, const math::Vec3<T>& ta,
+                                               const math::Vec3<T>& tb, const math::Vec3<T>& tc, const Mesh& mesh,
+                                               Emit&& emit) {
+    const T r = t.radius[b.geometry.core];
+    const PolyhedronWallStatus<T> s =
+        polyhedron_triangle_contacts<K>(t.core(b.geometry.core), Pose<T>{b.x, b.q}, r, b.mass, ta, tb, tc, mesh, emit);
+    PairStatus<T> out;
+    out.depth = s.max_overlap / r;
+    out.dropped = static_cast<std::uint32_t>(s.dropped);
+    out.intersecting = s.intersecting ? 1u : 0u;
+    return out;
   }
 
   /// The body's volume over its buoyant hull's, dimensionless.
