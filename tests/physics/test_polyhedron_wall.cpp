@@ -235,3 +235,31 @@ TEST_CASE("polyhedron wall: a corner sliding over the shared edge of two coplana
   CHECK(peak > 1.0);
   CHECK(diff < 1e-9 * peak);
 }
+
+TEST_CASE("polyhedron wall: a row keeps its K deepest points and the run guard counts the rest") {
+  // A 20-gon prism floe (circumradius 0.2 m) face down on the one-triangle floor, tilted 1e-3 rad about x: its
+  // 20 bottom corners touch one triangle, K = 16 are kept (the deepest), 4 dropped (Health::dropped_points,
+  // the pair path's count).
+  std::vector<V3> p;
+  for (int k = 0; k < 20; ++k)
+    for (double z : {-0.05, 0.05}) {
+      const double a = 2 * icedem::math::pi<double> * k / 20;
+      p.push_back({0.2 * std::cos(a), 0.2 * std::sin(a), z});
+    }
+  icedem::Settings<double> s;
+  s.gravity = {0, 0, 0};
+  Sim sim(s);
+  const unsigned mat = sim.add_material(material(0.3, 0.5));
+  sim.add_wall(one_triangle_floor(), mat);
+  Poly::Table table;
+  const auto framed = geo::frame_core(geo::convex_hull(p), r);
+  const auto row = table.add(framed);
+  sim.set_shape_table(std::move(table));
+  const Quat q = icedem::math::from_rotation_vector(V3{1e-3, 0, 0});
+  sim.add_element(V3{0, 0, 0.05 + r - 0.0004} + icedem::math::rotate(q, framed.position), row, mat, {}, {},
+                  q * framed.orientation);
+  sim.initialize();
+  CHECK(sim.wall_contact_points() == 16);
+  CHECK(sim.health().dropped_points == 4);
+  CHECK(sim.health().pairs_over_k == 1);
+}

@@ -80,6 +80,7 @@ struct Checkpoint {
     a.array("wall_force", to_host(s.walls_.force));
     a.array("wall_moment", to_host(s.walls_.moment));
     a.array("wall_torque", to_host(s.walls_.torque));
+    if constexpr (shapes::wall_features_of<typename Sim::Shape>()) a.array("wall_status", to_host(s.walls_.status));
     a.commit();
   }
 
@@ -155,6 +156,9 @@ struct Checkpoint {
     const std::int64_t nq = static_cast<std::int64_t>(wtri.size());
     auto whist = a.array<typename Sim::WallSlot>("wall_history", nq * Sim::wall_slots);
     auto wf = a.array<V3>("wall_force", nq), wm = a.array<V3>("wall_moment", nq), wt = a.array<V3>("wall_torque", nq);
+    std::vector<shapes::PairStatus<T>> wstatus;
+    if constexpr (shapes::wall_features_of<typename Sim::Shape>())
+      wstatus = a.array<shapes::PairStatus<T>>("wall_status", nq);
     a.finish();
 
     auto bad = [&](const std::string& what) { throw std::runtime_error(path.string() + " is damaged: " + what); };
@@ -213,6 +217,9 @@ struct Checkpoint {
     for (std::size_t k = 0; k < pstatus.size(); ++k)  // a depth is an overlap ratio, a flag 0 or 1
       if (!(pstatus[k].depth >= T(0) && std::isfinite(pstatus[k].depth)) || pstatus[k].intersecting > 1u)
         bad("the contact status of pair " + std::to_string(k) + " is not one a step writes");
+    for (std::size_t k = 0; k < wstatus.size(); ++k)
+      if (!(wstatus[k].depth >= T(0) && std::isfinite(wstatus[k].depth)) || wstatus[k].intersecting > 1u)
+        bad("the contact status of wall contact " + std::to_string(k) + " is not one a step writes");
     all_finite(bf, "the force", "bond");
     all_finite(bti, "the torque", "bond");
     all_finite(be, "the energy", "bond");
@@ -295,6 +302,7 @@ struct Checkpoint {
     from_host(s.walls_.force, wf);
     from_host(s.walls_.moment, wm);
     from_host(s.walls_.torque, wt);
+    if constexpr (shapes::wall_features_of<typename Sim::Shape>()) from_host(s.walls_.status, wstatus);
     s.place_walls();
     Sim::Backend::synchronize();
   }

@@ -244,6 +244,13 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
                                              detail::raw(contacts_.status), detail::raw(elements_.flags)},
                  contacts_.rows.size(), none, detail::CombineHealth<T>{}, health_scratch_));
     }
+    if constexpr (shapes::wall_features_of<Shape>()) {
+      // The wall pass's record of each row: the points dropped beyond K there.
+      h = detail::CombineHealth<T>{}(
+          h, detail::deterministic_reduce<Backend>(detail::WallStatusHealth<T>{detail::raw(walls_.status)},
+                                                   static_cast<Index>(walls_.status.size()), none,
+                                                   detail::CombineHealth<T>{}, health_scratch_));
+    }
     return h;
   }
 
@@ -324,6 +331,7 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
     add(walls_.force);
     add(walls_.moment);
     add(walls_.torque);
+    add(walls_.status);
     return b;
   }
 

@@ -144,6 +144,22 @@ struct PairStatusHealth {
     return h;
   }
 };
+/// One element-wall row's share of Health (a shape that meets walls by its features, written by
+/// the wall pass): the points it dropped beyond K, counted as a pair's. Its depth and a core
+/// through a triangle are not watched (a wall has no element index to name).
+template <class T>
+struct WallStatusHealth {
+  const shapes::PairStatus<T>* status;
+  ICEDEM_HD Health<T> operator()(Index q) const {
+    Health<T> h = Health<T>::none();
+    const shapes::PairStatus<T> s = status[q];
+    if (s.dropped > 0) {
+      h.pairs_over_k = 1;
+      h.dropped_points = s.dropped;
+    }
+    return h;
+  }
+};
 /// Combines two shares of Health deterministically: counts add, the lowest bad index, the
 /// fastest and the deepest (ties to the lower index), the first intersecting pair by (i, j),
 /// the union of the boxes.

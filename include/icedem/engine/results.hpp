@@ -48,7 +48,8 @@ struct Energies {
 /// position, velocity or spin is not a number; the fastest; the box of the live elements; the
 /// deepest overlap of two touching or bonded elements; and, for a shape of several points per
 /// pair (shapes::PairStatus, written by the step's contact pass), the pairs whose cores
-/// intersect and the contact points dropped beyond the K a pair keeps. Wall contacts are not in it.
+/// intersect and the contact points dropped beyond the K a pair keeps, and for one that meets
+/// walls by its features the points its wall rows dropped beyond K (counted as pairs').
 template <class T>
 struct Health {
   Index nonfinite = 0;               ///< live elements with a NaN or inf in x, v or w

@@ -532,6 +532,7 @@ class Simulation : public SimulationQueries<P> {
                                                               .old_history = detail::raw(walls_.old_history)});
     }
     walls_.force.resize(nq);
+    if constexpr (shapes::wall_features_of<Shape>()) walls_.status.resize(nq);
     walls_.moment.resize(nq);
     walls_.torque.resize(nq);
   }
@@ -571,7 +572,8 @@ class Simulation : public SimulationQueries<P> {
                                                  .dt = dt,
                                                  .law = Law{},
                                                  .geometry = detail::raw(geometry_),
-                                                 .table = table_view()});
+                                                 .table = table_view(),
+                                                 .status = detail::raw(walls_.status)});
     }
     launch(n_, detail::ElementPass<Shape, Integrator, T>{.e = ev,
                                                          .contacts = contacts_.gather(),

@@ -164,6 +164,9 @@ struct WallColumns {
   vec<unsigned> triangle, old_triangle;  // candidate triangle of each row
   vec<History> history, old_history;
   vec<V3> force, moment, torque;  // on the wall, about its pivot; on the element
+  // What a shape meeting walls by its features found of each row at the last force pass
+  // (points dropped beyond K, for the run guard); empty for the others.
+  vec<shapes::PairStatus<T>> status;
 
   WallView<T, History> view() {
     return {.offset = raw(offset),

@@ -37,6 +37,7 @@ struct WallPass {
   Law law;
   const typename Shape::Geometry* geometry = nullptr;           // oriented shapes: their rows
   shapes::table_view_t<Shape> table{};                          // the shape's table (shapes::TabledShape)
+  shapes::PairStatus<T>* status = nullptr;                      // per row, featured shapes (the run guard)
   static constexpr int slots = shapes::wall_slots_of<Shape>();  // history slots per row
 
   /// The contact of row entry q (closest point `point`, squared distance d2, on `feature`) is
@@ -295,24 +296,24 @@ struct WallPass {
       for (int k = 0; k < K; ++k) old[k] = slot(q, k);
       int n = 0;
       math::Vec3<T> force{}, moment{}, torque{};
-      row_contacts(body, r2, q, begin, end,
-                   [&](unsigned key, const contact::ContactGeometry<T>& g, const math::Vec3<T>& point) {
-                     if (n == K || !(g.overlap > T(0))) return;
-                     typename Law::History h{};
-                     for (int k = 0; k < K; ++k)
-                       if (old[k].key == key + 1u) {
-                         h = old[k].history;
-                         break;
-                       }
-                     const math::Vec3<T> arm = point - x;
-                     const contact::RelativeMotion<T> rel{motion.velocity_at(point, time) - (v + math::cross(w, arm)),
-                                                          motion.angular_velocity_at(time) - w};
-                     const contact::ContactForce<T> cf = law(pm, g, rel, h, dt);
-                     next[n++] = Slot{h, key + 1u};
-                     force -= cf.force;
-                     moment += math::cross(point - motion.pivot_at(time), -cf.force) - cf.moment;
-                     torque += math::cross(arm, cf.force) + cf.moment;
-                   });
+      status[q] = row_contacts(
+          body, r2, q, begin, end, [&](unsigned key, const contact::ContactGeometry<T>& g, const math::Vec3<T>& point) {
+            if (n == K || !(g.overlap > T(0))) return;
+            typename Law::History h{};
+            for (int k = 0; k < K; ++k)
+              if (old[k].key == key + 1u) {
+                h = old[k].history;
+                break;
+              }
+            const math::Vec3<T> arm = point - x;
+            const contact::RelativeMotion<T> rel{motion.velocity_at(point, time) - (v + math::cross(w, arm)),
+                                                 motion.angular_velocity_at(time) - w};
+            const contact::ContactForce<T> cf = law(pm, g, rel, h, dt);
+            next[n++] = Slot{h, key + 1u};
+            force -= cf.force;
+            moment += math::cross(point - motion.pivot_at(time), -cf.force) - cf.moment;
+            torque += math::cross(arm, cf.force) + cf.moment;
+          });
       for (int k = 0; k < K; ++k) slot(q, k) = next[k];
       walls.wall_force[q] = force;
       walls.wall_moment[q] = moment;
