@@ -235,11 +235,14 @@ struct WallPass {
   /// A shape that meets walls by its features: the keyed points of each row
   /// (Shape::wall_contacts), each with the history its key held at the last step, summed in
   /// emission order into the row's outputs, the arm from the centroid. A core vertex sliding
-  /// from a triangle onto a coplanar one (one face of the mesh) keeps its spring: before the
-  /// law runs, the history of a vertex-face key that its row no longer emits moves to the row
-  /// that now emits the vertex's face point (the hand-over of the sphere path), into a free slot.
+  /// from a triangle onto its neighbour (across a flat edge: one face of the mesh) keeps its
+  /// spring: a vertex-face key new to its row takes the history that another row held for the
+  /// same core vertex's face point (the hand-over of the sphere path). Rows before it have been
+  /// rewritten by then: each leaves its lost vertex-face slots in its free slots, marked by bit
+  /// 31 (no key has it), until all rows are done. One narrow phase per row and step.
   ICEDEM_HD void faceted(Index i) const {
     constexpr int K = slots;
+    constexpr unsigned lost = 0x80000000u;
     const PairIndex begin = walls.offset[i], end = walls.offset[i + 1];
     if (begin == end) return;
     const math::Vec3<T> x = e.x[i], v = e.v[i], w = e.w[i];
@@ -251,42 +254,23 @@ struct WallPass {
     auto vertex_face_of = [](unsigned key) {
       return shapes::polyhedron_key_kind(key) == shapes::FeaturePair::vertex_face;
     };
-    for (PairIndex q = begin; q < end; ++q) {
-      bool held = false;
-      for (int k = 0; k < K; ++k) held = held || (slot(q, k).key != 0u && vertex_face_of(slot(q, k).key - 1u));
-      if (!held) continue;
-      unsigned now[K];
-      int n_now = 0;
-      row_contacts(body, r2, q, begin, end,
-                   [&](unsigned key, const contact::ContactGeometry<T>&, const math::Vec3<T>&) {
-                     if (n_now < K) now[n_now++] = key + 1u;
-                   });
-      for (int k = 0; k < K; ++k) {
-        const unsigned key = slot(q, k).key;
-        if (key == 0u || !vertex_face_of(key - 1u)) continue;
-        bool kept = false;
-        for (int j = 0; j < n_now; ++j) kept = kept || now[j] == key;
-        if (kept) continue;
-        const Index vertex = shapes::polyhedron_key_id_a(key - 1u);
-        for (PairIndex o = begin; o < end; ++o) {
-          if (o == q) continue;
-          unsigned to = 0u;
-          row_contacts(body, r2, o, begin, end,
-                       [&](unsigned ko, const contact::ContactGeometry<T>&, const math::Vec3<T>&) {
-                         if (vertex_face_of(ko) && shapes::polyhedron_key_id_a(ko) == vertex) to = ko + 1u;
-                       });
-          if (to == 0u) continue;
-          int free = -1;
-          for (int j = 0; j < K; ++j) {
-            if (slot(o, j).key == to) free = -2;
-            if (free == -1 && slot(o, j).key == 0u) free = j;
+    // The history another row held for core vertex `vertex`'s face point: a later row's (not
+    // yet rewritten) slot of such a key, or an earlier row's lost one; false when none.
+    auto handed = [&](PairIndex q, Index vertex, typename Law::History& h) {
+      for (PairIndex o = begin; o < end; ++o) {
+        if (o == q) continue;
+        for (int k = 0; k < K; ++k) {
+          const unsigned key = slot(o, k).key;
+          if (key == 0u || ((key & lost) != 0u) != (o < q)) continue;
+          const unsigned id = (key & ~lost) - 1u;
+          if (vertex_face_of(id) && shapes::polyhedron_key_id_a(id) == vertex) {
+            h = slot(o, k).history;
+            return true;
           }
-          if (free >= 0) slot(o, free) = Slot{slot(q, k).history, to};
-          slot(q, k) = Slot{};
-          break;
         }
       }
-    }
+      return false;
+    };
     for (PairIndex q = begin; q < end; ++q) {
       const unsigned tri_id = walls.triangle[q];
       const unsigned wall = walls.wall_of[tri_id];
@@ -300,11 +284,13 @@ struct WallPass {
           body, r2, q, begin, end, [&](unsigned key, const contact::ContactGeometry<T>& g, const math::Vec3<T>& point) {
             if (n == K || !(g.overlap > T(0))) return;
             typename Law::History h{};
-            for (int k = 0; k < K; ++k)
+            bool found = false;
+            for (int k = 0; k < K && !found; ++k)
               if (old[k].key == key + 1u) {
                 h = old[k].history;
-                break;
+                found = true;
               }
+            if (!found && vertex_face_of(key)) handed(q, shapes::polyhedron_key_id_a(key), h);
             const math::Vec3<T> arm = point - x;
             const contact::RelativeMotion<T> rel{motion.velocity_at(point, time) - (v + math::cross(w, arm)),
                                                  motion.angular_velocity_at(time) - w};
@@ -314,11 +300,23 @@ struct WallPass {
             moment += math::cross(point - motion.pivot_at(time), -cf.force) - cf.moment;
             torque += math::cross(arm, cf.force) + cf.moment;
           });
+      // The vertex-face slots this row lost wait, marked, in its free slots for a later row.
+      int f = n;
+      for (int k = 0; k < K && f < K; ++k) {
+        const unsigned key = old[k].key;
+        if (key == 0u || !vertex_face_of(key - 1u)) continue;
+        bool kept = false;
+        for (int j = 0; j < n; ++j) kept = kept || next[j].key == key;
+        if (!kept) next[f++] = Slot{old[k].history, key | lost};
+      }
       for (int k = 0; k < K; ++k) slot(q, k) = next[k];
       walls.wall_force[q] = force;
       walls.wall_moment[q] = moment;
       walls.element_torque[q] = torque;
     }
+    for (PairIndex q = begin; q < end; ++q)
+      for (int k = 0; k < K; ++k)
+        if ((slot(q, k).key & lost) != 0u) slot(q, k) = Slot{};
   }
 
   /// A sphere: its centre against the rows.

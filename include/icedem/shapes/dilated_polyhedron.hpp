@@ -15,6 +15,7 @@
 #include "icedem/shapes/concepts.hpp"
 #include "icedem/shapes/polyhedron_contact.hpp"
 #include "icedem/shapes/polyhedron_wall.hpp"
+#include "icedem/shapes/triangle.hpp"
 
 namespace icedem::shapes {
 
@@ -277,6 +278,10 @@ struct DilatedPolyhedron {
                                                const math::Vec3<T>& tb, const math::Vec3<T>& tc, const Mesh& mesh,
                                                Emit&& emit) {
     const T r = t.radius[b.geometry.core];
+    // A triangle beyond the bounding radius (the core's farthest vertex + r) touches nothing: most
+    // of a floe's candidate rows, within it + the skin.
+    const math::Vec3<T> c = closest_point_on_triangle(b.x, ta, tb, tc).point;
+    if (!(math::norm2(c - b.x) < t.reach[b.geometry.core] * t.reach[b.geometry.core])) return PairStatus<T>{};
     const PolyhedronWallStatus<T> s =
         polyhedron_triangle_contacts<K>(t.core(b.geometry.core), Pose<T>{b.x, b.q}, r, b.mass, ta, tb, tc, mesh, emit);
     PairStatus<T> out;
