@@ -19,6 +19,7 @@
 #include "icedem/io/csv.hpp"
 #include "icedem/scenarios/broken_ice.hpp"
 #include "icedem/shapes/dilated_polyhedron.hpp"
+#include "support/core_distance.hpp"
 
 namespace {
 
@@ -103,12 +104,14 @@ OneFloe one_floe(const Scenario::Params& p, double current, double raise, double
   return out;
 }
 
-/// The loads.csv of the CI case run on Backend, as bytes (its folder removed after).
+/// The loads.csv of the CI case run on Backend (its samples sample_every apart, s; 0: the
+/// case's), as bytes (its folder removed after).
 template <class Backend>
-std::string run_small(const std::string& dir) {
+std::string run_small(const std::string& dir, double sample_every = 0) {
   using C = Policies<Poly, contact::LinearSpringDashpot<double>, bonds::NoBond<double>, integrators::RigidBodyVerlet,
                      Backend>;
-  const auto p = small(dir);
+  auto p = small(dir);
+  if (sample_every > 0) p.sample_every = sample_every;
   auto sim = Scenario::build<C>(p);
   std::ostringstream log;
   Scenario::run(sim, p, log);
@@ -253,28 +256,36 @@ TEST_CASE(
   // Every dilated floe starts inside its cell, behind the field's front, gap = 0.01 m before the
   // cone's widest radius over the floes' height, and drifts at U = 0.2 m/s with the current: no
   // load can come before gap / U = 0.05 s (Scenario::earliest_contact), nor before the first
-  // floe's first vertex sphere reaches the cone (t_touch below), and every sample before that is
+  // floe's dilated core reaches the cone's mesh (t_touch below), and every sample before that is
   // exactly 0 (no pair, no force). Then the floes that meet the cone push it downstream: mean Fx
   // > 0, and they ride up (60 deg cone), pressing it down: mean Fz < 0.
   auto p = small("icedem_broken_cone_a");
+  // Samples 1 ms apart: the first touch is a glancing bounce of a few ms (pi sqrt(m / kn) = 7 ms
+  // for a 0.5 kg floe) after which the floe came back only 0.09 s later (measured), so 10 ms
+  // samples may miss it.
+  p.sample_every = 0.001;
   auto sim = Scenario::build<Config>(p);
-  // The first touch of the smooth cone, s: the wall meets a floe only through its core's
-  // vertices dilated by r (the shape's wall spheres), and a sphere at height z touches the cone
-  // R(z) = D / 2 - z / tan a once its centre is r / sin a out horizontally from the surface
-  // (a: the cone's angle from the horizontal). Drifting at U, a vertex at (x, y) reaches that
-  // at t = (-sqrt((R + r / sin a)^2 - y^2) - x) / U. The mesh's facets lie inside the smooth
-  // cone (its ring vertices on the circle), so the mesh is touched no earlier.
+  // The first touch, s: the wall meets a floe's core by its features (its faces, edges and
+  // vertices against the mesh's), so a floe touches once the distance between its core and the
+  // cone's triangles (test::core_mesh_distance, brute force over the feature pairs) falls to r.
+  // Drifting at U, that distance shrinks by at most U per second: stepping by (distance - r) / U
+  // never passes the touch (sphere tracing). Before this wall contact (vertex spheres only) the
+  // touch came when a core vertex reached the smooth cone (0.1478 s); a cone seam meets a floe's
+  // side first now.
   const auto set = Scenario::floes<Poly>(p, Scenario::field(p), Scenario::front(p) - p.field_length);
-  const double alpha = p.cone_angle * math::pi<double> / 180, r = Scenario::dilation(p);
+  const double r = Scenario::dilation(p);
+  const auto cone = test::mesh_of(sim.wall_triangles(0));
   double t_touch = 1e9;
   for (Index i = 0; i < sim.size(); ++i) {
     const auto core = set.table.view().core(set.floes[i].row.core);
-    for (Index k = 0; k < core.n_vertices; ++k) {
-      const V3 w = sim.position(i) + math::rotate(sim.orientation(i), core.vertices[k]);
-      const double reach = p.diameter / 2 - w.z / std::tan(alpha) + r / std::sin(alpha);
-      if (std::abs(w.y) < reach)
-        t_touch = std::min(t_touch, (-std::sqrt(reach * reach - w.y * w.y) - w.x) / p.drift_speed);
+    double t = 0;
+    for (int it = 0; it < 10000 && t < t_touch; ++it) {
+      const V3 x = sim.position(i) + V3{p.drift_speed * t, 0, 0};
+      const double gap = test::core_mesh_distance(core, x, sim.orientation(i), cone) - r;
+      if (gap < 1e-9) break;
+      t += gap / p.drift_speed;
     }
+    t_touch = std::min(t_touch, t);
   }
   CAPTURE(t_touch);
   std::ostringstream log;
@@ -287,10 +298,9 @@ TEST_CASE(
   CHECK(s.guard.checks > rows.size());  // the guard's check at the start, then one per record
   CHECK(t_touch >= Scenario::earliest_contact(p));
   CHECK(s.first_contact >= t_touch);
-  // A bounce (pi sqrt(m / kn) = 7 ms for a 0.5 kg floe) may fall between two samples 10 ms
-  // apart; the current brings the floe back within a few. Measured: t_touch = 0.1478 s, the
-  // first load at the next sample, 0.1499 s.
-  CHECK(s.first_contact <= t_touch + 0.05);
+  // The first bounce lasts several samples: the first load comes at the next sample or the one
+  // after.
+  CHECK(s.first_contact <= t_touch + 2 * p.sample_every);
   for (const auto& row : rows) {
     if (row[0] >= t_touch) break;
     CHECK(row[1] == 0.0);
@@ -302,7 +312,7 @@ TEST_CASE(
   // Determinism: the same input gives the same loads, byte for byte.
   const auto a = slurp(std::filesystem::path(p.output_dir) / "loads.csv");
   CHECK(!a.empty());
-  CHECK(a == run_small<ICEDEM_TEST_BACKEND>("icedem_broken_cone_b"));
+  CHECK(a == run_small<ICEDEM_TEST_BACKEND>("icedem_broken_cone_b", p.sample_every));
 #if defined(ICEDEM_HAVE_OMP)
   // And OpenMP equals Serial: each pair's points summed in emission order, no atomics.
   CHECK(run_small<backends::Omp>("icedem_broken_cone_omp") == run_small<backends::Serial>("icedem_broken_cone_serial"));

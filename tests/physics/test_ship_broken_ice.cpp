@@ -21,6 +21,7 @@
 #include "icedem/io/csv.hpp"
 #include "icedem/scenarios/ship_broken_ice.hpp"
 #include "icedem/shapes/dilated_polyhedron.hpp"
+#include "support/core_distance.hpp"
 
 namespace {
 
@@ -75,16 +76,6 @@ void refuses(const Ship::Params& p, const std::function<void(Ship::Params&)>& ed
   CHECK(what.find(names) != std::string::npos);
 }
 
-/// Distance from q to the closest of the mesh's triangles, m.
-double distance_to(const geometry::TriangleMesh& mesh, const V3& q) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& t : mesh.triangles) {
-    const auto c = shapes::closest_point_on_triangle(q, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-    best = std::min(best, math::norm(c.point - q));
-  }
-  return best;
-}
-
 }  // namespace
 
 TEST_CASE("ship in broken ice: bad input is refused before any work, naming the parameter") {
@@ -121,12 +112,14 @@ TEST_CASE(
     "run") {
   // Reference for the first load: the geometry. The floes start at rest at their level draft in
   // still water (their equilibrium: test_broken_ice.cpp) and the hull is a rigid mesh translated
-  // by ship::travel(t). A floe meets a wall only through its core's vertices dilated by r
-  // (DilatedPolyhedron::wall_contact_spheres), so no force can arise before some core vertex lies
-  // within r of the translated mesh: the travel d at which that first happens is found by sphere
+  // by ship::travel(t). A floe meets a wall by its core's features (faces, edges, vertices against
+  // the mesh's: DilatedPolyhedron::wall_contacts), so no force can arise before the distance
+  // between some core and the translated mesh (test::core_mesh_distance, brute force over the
+  // feature pairs) falls to r: the travel d at which that first happens is found by sphere
   // tracing (the distance to a mesh moved by d changes by at most d, so a step of distance - r
   // never passes the touch), and t_touch = ship::time_of_travel(d). Every sample before it must
-  // be exactly 0 (no pair, no force).
+  // be exactly 0 (no pair, no force). (With the vertex spheres of before, the touch came when a
+  // core vertex reached the hull: d = 0.0650 m; the stem meets a floe's side face first now.)
   auto p = small("icedem_ship_broken_a");
   auto sim = Ship::build<Config>(p);
   auto hull = Ship::hull_mesh(p);
@@ -138,16 +131,13 @@ TEST_CASE(
   double d_touch = std::numeric_limits<double>::infinity();
   for (Index i = 0; i < sim.size(); ++i) {
     const auto core = set.table.view().core(set.floes[i].row.core);
-    for (Index k = 0; k < core.n_vertices; ++k) {
-      const V3 w = sim.position(i) + math::rotate(sim.orientation(i), core.vertices[k]);
-      double d = 0;
-      for (int it = 0; it < 10000 && d < d_touch; ++it) {
-        const double gap = distance_to(hull, w - V3{d, 0, 0}) - r;
-        if (gap < 1e-9) break;
-        d += gap;
-      }
-      d_touch = std::min(d_touch, d);
+    double d = 0;
+    for (int it = 0; it < 10000 && d < d_touch; ++it) {
+      const double gap = test::core_mesh_distance(core, sim.position(i), sim.orientation(i), hull, V3{d, 0, 0}) - r;
+      if (gap < 1e-9) break;
+      d += gap;
     }
+    d_touch = std::min(d_touch, d);
   }
   const double t_touch = Ship::time_of_travel(p, d_touch);
   CAPTURE(d_touch);
@@ -172,8 +162,8 @@ TEST_CASE(
   CAPTURE(first);
   CHECK(s.first_contact == first);
   CHECK(first >= t_touch);
-  // Measured: d_touch = 0.0650 m, t_touch = 0.15504 s, the first load at the next sample,
-  // 0.15589 s (sample_every = 2 ms).
+  // Measured: d_touch = 0.0378 m, t_touch = 0.10059 s, the first load at the next sample,
+  // 0.10193 s (sample_every = 2 ms).
   CHECK(first <= t_touch + 2 * p.sample_every);
   // Resisted once in the ice. Reference: momentum. The floes start at rest and take momentum in
   // +x only from the hull (still water only drags them back toward rest), so over the steady
