@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Broken ice as dilated polyhedra on the shape seam: cores in a shape table, exact mass
-// properties, keyed feature contacts, vertex wall spheres, a face-offset hull in water, and the
+// properties, keyed feature contacts, walls met by the core's features, a face-offset hull in water, and the
 // table in the checkpoint's fingerprint by content.
 #include "support/doctest_config.hpp"
 
@@ -174,8 +174,8 @@ double floor_bounce_error(double dt_safety) {
 }  // namespace
 
 TEST_CASE("dilated polyhedron: a dilated cube rests on a floor and bounces like the rounded box") {
-  // At rest on its 4 bottom vertex spheres: each linear spring holds m g / 4, so the centre sits
-  // at a + r - m g / (4 kn) (statics; the compression is 2.7e-4 of the height).
+  // At rest on its 4 bottom corners (vertex-face points on the floor): each linear spring holds m g / 4, so the centre
+  // sits at a + r - m g / (4 kn) (statics; the compression is 2.7e-4 of the height).
   auto poly = on_floor<PolySim>(0.001, 0.0, g, 0.3, 0.5, 0.25);
   auto box = on_floor<BoxSim>(0.001, 0.0, g, 0.3, 0.5, 0.25);
   CHECK(poly.dt() == doctest::Approx(box.dt()).epsilon(1e-12));             // same mass, moments, reach and K

@@ -96,7 +96,8 @@ using table_view_t = typename TableViewOf<S>::type;
 /// `pair_contacts(Body, Body, emit)` calling emit(key, ContactGeometry, point) for each
 /// touching point, in a fixed order (engine/passes.hpp), and returning void or the pair's
 /// PairStatus (for the run guard: cores intersecting, points beyond K). An oriented shape also
-/// gives its wall spheres (`wall_contact_spheres`, below) and its water: `wetted_faces(Body, level, emit)`
+/// gives its wall spheres (`wall_contact_spheres`, below) or its wall contacts (`wall_features`,
+/// `wall_contacts`, below) and its water: `wetted_faces(Body, level, emit)`
 /// calling emit(area, outward normal, centroid) for each face of its buoyant hull below the
 /// surface, and `buoyancy_scale(row)`, its volume over the hull's (water/water.hpp PanelWater).
 /// A TabledShape takes its table view first in each of these (`bounding_radius(view, row)`,
