@@ -16,7 +16,7 @@ struct FakeClock {
   using rep = duration::rep;
   using period = duration::period;
   using time_point = std::chrono::time_point<FakeClock>;
-  static constexpr bool is_steady = true;
+  [[maybe_unused]] static constexpr bool is_steady = true;  // the Clock requirement; clang sees no reader
   static inline time_point t{};
   static time_point now() { return t; }
 };
