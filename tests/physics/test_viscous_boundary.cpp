@@ -55,6 +55,9 @@ struct Run {
 enum class Rear { free_end, dashpot, fed_viscous, fed_rigid };
 constexpr int reservoir = 20;  // spheres behind the feed line when fed
 
+/// A chain sphere's mass, kg (the sea-ice material's density).
+double sphere_mass() { return icedem::contact::sea_ice().density * 4.0 / 3.0 * pi * r * r * r; }
+
 Run impact(Rear rear) {
   const bool viscous = rear == Rear::dashpot || rear == Rear::fed_viscous;
   const bool fed = rear == Rear::fed_viscous || rear == Rear::fed_rigid;
@@ -65,7 +68,7 @@ Run impact(Rear rear) {
   s.gravity = {0, 0, 0};
   auto ice = icedem::contact::sea_ice();
   ice.restitution = 1.0;  // no contact forms; e = 1 skips the damping solve
-  const double m = ice.density * 4.0 / 3.0 * pi * r * r * r;
+  const double m = sphere_mass();
   if (viscous) {
     s.boundary.rate_normal = std::sqrt(k * m) / m;  // Z over the band's mass (one sphere)
     s.boundary.rate_shear = s.boundary.rate_normal;
@@ -147,7 +150,7 @@ TEST_CASE("viscous boundary: a bar hitting a wall carries Z v0 and comes to rest
 }
 
 TEST_CASE("viscous boundary: a fed bar stays semi-infinite, its reservoir bonded to it is a piston") {
-  const double z_v0 = std::sqrt(k * impact(Rear::dashpot).mass) * v0;
+  const double z_v0 = std::sqrt(k * sphere_mass()) * v0;
   // The band in front of the feed line carries the dashpot; the reservoir's bonds wait: the wall
   // load and the energy left are those of the semi-infinite bar (the test above, same bounds),
   // and the reservoir has stopped with the band (the stopped bar's band is at rest: v_far - P/Z = 0).

@@ -218,12 +218,13 @@ struct Checkpoint {
     all_finite(pf, "the force", "pair");
     all_finite(pti, "the torque", "pair");
     all_finite(pe, "the energy", "pair");
-    for (std::size_t k = 0; k < pstatus.size(); ++k)  // a depth is an overlap ratio, a flag 0 or 1
-      if (!(pstatus[k].depth >= T(0) && std::isfinite(pstatus[k].depth)) || pstatus[k].intersecting > 1u)
-        bad("the contact status of pair " + std::to_string(k) + " is not one a step writes");
-    for (std::size_t k = 0; k < wstatus.size(); ++k)
-      if (!(wstatus[k].depth >= T(0) && std::isfinite(wstatus[k].depth)) || wstatus[k].intersecting > 1u)
-        bad("the contact status of wall contact " + std::to_string(k) + " is not one a step writes");
+    auto statuses_written = [&](const std::vector<shapes::PairStatus<T>>& st, const char* what) {
+      for (std::size_t k = 0; k < st.size(); ++k)  // a depth is an overlap ratio, a flag 0 or 1
+        if (!(st[k].depth >= T(0) && std::isfinite(st[k].depth)) || st[k].intersecting > 1u)
+          bad(std::string("the contact status of ") + what + " " + std::to_string(k) + " is not one a step writes");
+    };
+    statuses_written(pstatus, "pair");
+    statuses_written(wstatus, "wall contact");
     all_finite(bf, "the force", "bond");
     all_finite(bti, "the torque", "bond");
     all_finite(be, "the energy", "bond");

@@ -385,17 +385,18 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
   typename ColumnsOf<Shape>::backend table_;
   detail::BondColumns<Backend, BondState, History, T> bonds_;
   detail::WallColumns<Backend, WallSlot, T> walls_;
-
-  // reduction scratch
-  mutable vec<T> scalar_scratch_;
-  mutable vec<detail::Momentum<T>> momentum_scratch_;
   T band_mass0_ = 0;  // the viscous band's mass at initialize(), kg (set_viscous_band)
 
+  /// Mass and momentum of the viscous band (the elements flagged viscous_boundary).
   detail::Momentum<T> band_momentum() const {
     return detail::deterministic_reduce<Backend>(
         detail::BandMomentum<T>{detail::raw(elements_.v), detail::raw(elements_.mass), detail::raw(elements_.flags)},
         n_, detail::Momentum<T>{}, detail::AddMomenta<T>{}, momentum_scratch_);
   }
+
+  // reduction scratch
+  mutable vec<T> scalar_scratch_;
+  mutable vec<detail::Momentum<T>> momentum_scratch_;
   mutable vec<PairIndex> break_ids_;  // breaks_since: ids of the bonds found
   mutable vec<detail::Box<T>> box_scratch_;
   mutable vec<Energies<T>> energy_scratch_;

@@ -38,6 +38,8 @@ struct ViscousBoundary {
     const math::Vec3<T> dn{along * normal.x, along * normal.y, T(0)};
     return (dn * rate_normal + (dv - dn) * rate_shear) * (m * scale);
   }
+  /// The fastest of the dashpots' rates as they act now, 1/s: an explicit dashpot needs it x dt <= 0.5.
+  ICEDEM_HD T peak_rate() const { return (rate_normal > rate_shear ? rate_normal : rate_shear) * scale; }
 };
 
 /// Run-wide settings, SI units.

@@ -139,14 +139,14 @@ class Simulation : public SimulationQueries<P> {
     const T m = band_momentum().mass;
     if (!(m > T(0)))
       throw std::runtime_error("set_viscous_band: no free element lies in the band's box; the ice has left it");
-    auto& b = settings_.boundary;
-    const T scale = band_mass0_ / m, rate = b.rate_normal > b.rate_shear ? b.rate_normal : b.rate_shear;
-    if (rate * scale * dt_ > T(0.5))
+    ViscousBoundary<T> moved = settings_.boundary;
+    moved.scale = band_mass0_ / m;
+    if (moved.peak_rate() * dt_ > T(0.5))
       throw std::runtime_error("set_viscous_band: the band holds " + std::to_string(double(m)) + " kg against " +
                                std::to_string(double(band_mass0_)) +
                                " kg at the start, and its dashpots would break the time step's limit (rate x dt <= "
                                "0.5): make the band deeper");
-    b.scale = scale;
+    settings_.boundary.scale = moved.scale;
   }
   /// The mass-weighted mean velocity of the viscous band, m/s (zero for an empty band):
   /// deterministic, the same on every backend.

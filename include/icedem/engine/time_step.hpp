@@ -147,7 +147,7 @@ T chosen_step(const Settings<T>& settings, T critical, const std::string& limit)
   }
   // The viscous boundary's dashpots are explicit in the same way.
   const auto& vb = settings.boundary;
-  const T vb_rate = vb.rate_normal > vb.rate_shear ? vb.rate_normal : vb.rate_shear;
+  const T vb_rate = vb.peak_rate();
   if (vb_rate * dt > T(0.5)) {
     std::ostringstream msg;
     msg << "setting boundary.rate_normal / rate_shear = " << vb_rate << " 1/s is too high for the time step " << dt
