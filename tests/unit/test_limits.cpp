@@ -1,16 +1,22 @@
 // SPDX-License-Identifier: MIT
 // Limits checked before any work: the run's times (no record, no frame, too many steps) and the
 // memory a model needs against the memory the machine has, its estimate against a built model's.
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <string>
 
 #include "icedem/backends/serial.hpp"
+#include "icedem/contact/linear_spring_dashpot.hpp"
 #include "icedem/engine/memory.hpp"
 #include "icedem/engine/simulation.hpp"
+#include "icedem/integrators/rigid_body_verlet.hpp"
+#include "icedem/scenarios/broken_ice.hpp"
 #include "icedem/scenarios/level_ice.hpp"
 #include "icedem/scenarios/level_ice_cone.hpp"
 #include "icedem/scenarios/run_params.hpp"
+#include "icedem/scenarios/ship_broken_ice.hpp"
+#include "icedem/shapes/dilated_polyhedron.hpp"
 #include "support/doctest_config.hpp"
 
 using namespace icedem;
@@ -183,4 +189,77 @@ TEST_CASE("memory: the estimate from the counts and ColumnBytes is what a built 
   // Capacity beyond size (a vector regrown by a later rebuild) is none here; a column the
   // estimate missed would show: the water cells alone are 2 % of these bytes.
   CHECK(held == doctest::Approx(e.device_bytes).epsilon(0.01));
+}
+
+namespace {
+// The bundle of the broken-ice programs (examples/broken_ice_cone), on the host.
+using FloeConfig = Policies<shapes::DilatedPolyhedron<double>, contact::LinearSpringDashpot<double>,
+                            bonds::NoBond<double>, integrators::RigidBodyVerlet, backends::Serial>;
+using FloeSim = Simulation<FloeConfig>;
+}  // namespace
+
+TEST_CASE("memory: the floe-field estimate's columns are what a built polyhedron model holds") {
+  // broken_ice_cone's default field, 30 floes of 0.2 m, 5 mm off the model cone: pairs and, from
+  // the start, wall rows. The lists of the first rebuild (initialize) and of the next one: then
+  // every list column was allocated once at its size (a later, longer list regrows a vector to
+  // twice its capacity, which thrust does as std::vector). The estimate counts the previous
+  // lists as long as the current ones: the mean of the two lengths.
+  scenarios::BrokenIceCone::Params p;
+  auto sim = scenarios::BrokenIceCone::build<FloeConfig>(p);
+  REQUIRE(sim.rebuild_count() == 1);
+  const double pairs1 = double(sim.pair_count()), rows1 = double(sim.wall_row_count());
+  for (int k = 0; k < 20000 && sim.rebuild_count() < 2; ++k) sim.step();
+  REQUIRE(sim.rebuild_count() == 2);
+  ModelCounts n{.elements = double(sim.size()),
+                .pairs = 0.5 * (pairs1 + double(sim.pair_count())),
+                .wall_rows = 0.5 * (rows1 + double(sim.wall_row_count())),
+                .table_bytes = double(sim.table_bytes())};
+  for (unsigned w = 0; w < sim.wall_count(); ++w) n.wall_triangles += double(sim.wall_triangles(w).size());
+  REQUIRE(n.pairs > 0);
+  REQUIRE(n.wall_rows > 0);
+  const auto e = estimate_memory_of<SimulationColumnBytes<FloeSim>>(n, true);
+  const double held = double(sim.device_bytes() + sim.table_bytes());
+  INFO("floes ", n.elements, ", pairs ", n.pairs, ", wall rows ", n.wall_rows, ", triangles ", n.wall_triangles,
+       ", table ", n.table_bytes, " B: estimate ", e.device_bytes, " B, held ", held, " B");
+  // Within 1.5 %: measured 1.15 % (3680 B), of which the wall rows' force, moment, torque and
+  // status columns, resized in place from 34 to 37 rows, doubled their capacity to 68 rows
+  // (+2860 B), and the cone's 480 triangles have 843 entries in their grid (+1452 B); the K = 16
+  // keyed history slots of every pair and wall row (1792 of the 1888 B of each) are exact. A
+  // missed history column would show (each is 10-18 % of these bytes); one of a few bytes a row
+  // would not (a status column: 0.5 %).
+  CHECK(held == doctest::Approx(e.device_bytes).epsilon(0.015));
+  // A table row from the hexagonal prism of the mean Voronoi cell: the field's cut cells at the
+  // edges have fewer sides, Lloyd's interior ones about 6; within 20 % of the built table.
+  CHECK(scenarios::broken_ice::floe_table_bytes<FloeSim::Shape>(p) * n.elements ==
+        doctest::Approx(n.table_bytes).epsilon(0.2));
+}
+
+TEST_CASE("memory: a floe field too large for the machine, or for the GPU, is refused before its diagram is drawn") {
+  scenarios::ShipBrokenIce::Params p;  // 0.2 m floes; the 2.4 m model hull
+  const auto hull = scenarios::ShipBrokenIce::hull_mesh(p);
+  // 200 m x 200 m of 0.2 m floes: 1e6 floes, the field generator's most (FloeFieldParams::max_seeds),
+  // at 7.8 kB each in the columns (337 B of element columns, 3 pairs of 1888 B, a 1.8 kB table
+  // row): 7.79 GB, and 10.4 GB on a host backend with the build's copies. Fits 16 GB, not 4 GB.
+  CHECK_NOTHROW(scenarios::broken_ice::check_field_memory<FloeSim>(p, 200, 200, hull, 16e9, std::nullopt));
+  std::string what;
+  try {
+    scenarios::broken_ice::check_field_memory<FloeSim>(p, 200, 200, hull, 4e9, std::nullopt);
+  } catch (const io::ParameterError& e) {
+    what = e.what();
+  }
+  INFO(what);
+  CHECK(what.find("the model needs about") == 0);
+  CHECK(what.find("of host memory (a field of 200 m x 200 m holds about 1e+06 floes of floe_size 0.2 m)") !=
+        std::string::npos);
+  CHECK(what.find("make the field smaller or the floes larger (floe_size)") != std::string::npos);
+  // The device columns against the GPU's free memory (a CUDA build passes cudaMemGetInfo's figure).
+  what.clear();
+  try {
+    scenarios::broken_ice::check_field_memory<FloeSim>(p, 200, 200, hull, std::nullopt, 1e9);
+  } catch (const io::ParameterError& e) {
+    what = e.what();
+  }
+  CHECK(what.find("of device memory (a field of 200 m x 200 m") != std::string::npos);
+  // The programs' own field: no refusal (its build above ran through the same check).
+  CHECK_NOTHROW(scenarios::broken_ice::check_field_memory<FloeSim>(p, p.field_length, p.field_width, hull, 16e9, 16e9));
 }

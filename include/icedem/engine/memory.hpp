@@ -11,10 +11,14 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "icedem/core/types.hpp"
 #include "icedem/engine/walls.hpp"
+#include "icedem/math/quat.hpp"
 #include "icedem/math/vec3.hpp"
+#include "icedem/neighbor/history.hpp"
+#include "icedem/shapes/concepts.hpp"
 #include "icedem/water/water.hpp"
 
 #if defined(__CUDACC__)
@@ -29,6 +33,8 @@ struct ModelCounts {
   double bonds = 0;           ///< parallel bonds
   double pairs = 0;           ///< contact-pair capacity: candidates within cutoff + skin, bonded pairs excluded
   double wall_triangles = 0;  ///< triangles of all walls
+  double wall_rows = 0;       ///< element-wall candidate rows (an element near a wall: one per triangle in reach)
+  double table_bytes = 0;     ///< a tabled shape's table shared by its elements (a polyhedron's cores), bytes
 };
 
 /// Bytes per element, bond, contact pair and wall triangle of the backend's columns, for scalar
@@ -61,6 +67,9 @@ struct ColumnBytes {
   /// WallColumns: reference and current placement, wall_of, and one entry of the wall's
   /// triangle grid (a triangle in several grid cells has more: the cone's have 2.6).
   static constexpr std::size_t triangle = 2 * sizeof(Triangle<T>) + 2 * sizeof(unsigned);
+  /// WallColumns per element-wall row: its triangle and that of the previous rebuild, a history
+  /// slot and its previous copy, the force and moment on the wall and the torque on the element.
+  static constexpr std::size_t wall_row = 2 * sizeof(unsigned) + 2 * sizeof(History) + 3 * sizeof(V3);
   /// The host's copies while a model is built and initialised (engine/model.hpp: x, v, w, f_ext,
   /// radius, material, flags, water cell; initialize(): mass, inv_mass, inv_inertia), and the
   /// builder's packing (centre, radius and water cell in double) before it is added.
@@ -78,15 +87,66 @@ struct MemoryEstimate {
   double device_bytes = 0;
 };
 
-/// The estimate for counts n with the column sizes of ColumnBytes<T, BondState, History>;
-/// device_is_host for the backends whose vectors live in host memory.
+/// ColumnBytes of the columns of the Simulation type Sim, with what its shape adds to a
+/// sphere's rows: an oriented shape's orientation and principal inverse inertia (and their host
+/// copies), a per-element geometry row (a polyhedron's core), K = contacts_per_pair history
+/// slots per pair (keyed when K > 1, with the pair's status) and wall_slots per wall row (with
+/// the row's status when the shape meets walls by its features); what device_bytes() sums.
+template <class Sim>
+struct SimulationColumnBytes {
+  using T = typename Sim::T;
+  using Sphere = ColumnBytes<T, typename Sim::BondState, typename Sim::History>;
+  using Status = shapes::PairStatus<T>;
+  static constexpr bool oriented = Sim::Shape::oriented;
+  static constexpr std::size_t orientation = oriented ? sizeof(math::Quat<T>) + sizeof(math::Vec3<T>) : 0;
+  static constexpr std::size_t row = Sim::geometry_row ? sizeof(typename Sim::Geometry) : 0;
+  static constexpr std::size_t element = Sphere::element + orientation + row;
+  static constexpr std::size_t bond = Sphere::bond;
+  static constexpr std::size_t pair = Sphere::pair - 2 * sizeof(typename Sim::History) +
+                                      2 * Sim::contacts_per_pair * sizeof(typename Sim::PairSlot) +
+                                      (Sim::contacts_per_pair > 1 ? sizeof(Status) : 0);
+  static constexpr std::size_t triangle = Sphere::triangle;
+  static constexpr std::size_t wall_row = Sphere::wall_row - 2 * sizeof(typename Sim::History) +
+                                          2 * Sim::wall_slots * sizeof(typename Sim::WallSlot) +
+                                          (shapes::wall_features_of<typename Sim::Shape>() ? sizeof(Status) : 0);
+  static constexpr std::size_t host_element = Sphere::host_element + (oriented ? sizeof(math::Quat<T>) : 0) + row;
+  static constexpr std::size_t host_bond = Sphere::host_bond;
+};
+
+/// Bytes held by the arrays of a shape's table (a Columns with zip: shapes::TabledShape), at
+/// their sizes.
+template <class Columns>
+double shape_table_bytes(const Columns& c) {
+  double b = 0;
+  c.zip(c, [&b](const auto& v, const auto&) {
+    b += double(v.size()) * double(sizeof(typename std::decay_t<decltype(v)>::value_type));
+  });
+  return b;
+}
+
+/// Whether the programs of this build keep their columns in host memory: the host backends
+/// (Serial, Omp) do; a CUDA build's (.cu) programs run on the CUDA backend, in device memory.
+#if defined(__CUDACC__)
+inline constexpr bool columns_in_host_memory = false;
+#else
+inline constexpr bool columns_in_host_memory = true;
+#endif
+
+/// The estimate for counts n with the column sizes of B (ColumnBytes or SimulationColumnBytes);
+/// device_is_host for the backends whose vectors live in host memory. A shape's table lives on
+/// the device and, as the builder's copy, on the host.
+template <class B>
+MemoryEstimate estimate_memory_of(const ModelCounts& n, bool device_is_host) {
+  const double device = n.elements * double(B::element) + n.bonds * double(B::bond) + n.pairs * double(B::pair) +
+                        n.wall_triangles * double(B::triangle) + n.wall_rows * double(B::wall_row) + n.table_bytes;
+  const double host = n.elements * double(B::host_element) + n.bonds * double(B::host_bond) + n.table_bytes;
+  return {device_is_host ? host + device : host, device};
+}
+
+/// The estimate for counts n with the column sizes of ColumnBytes<T, BondState, History>.
 template <class T, class BondState, class History>
 MemoryEstimate estimate_memory(const ModelCounts& n, bool device_is_host) {
-  using B = ColumnBytes<T, BondState, History>;
-  const double device = n.elements * double(B::element) + n.bonds * double(B::bond) + n.pairs * double(B::pair) +
-                        n.wall_triangles * double(B::triangle);
-  const double host = n.elements * double(B::host_element) + n.bonds * double(B::host_bond);
-  return {device_is_host ? host + device : host, device};
+  return estimate_memory_of<ColumnBytes<T, BondState, History>>(n, device_is_host);
 }
 
 /// The host memory available to a new process, bytes: MemAvailable of /proc/meminfo (Linux);

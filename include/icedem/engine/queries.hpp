@@ -20,6 +20,7 @@
 
 #include "icedem/contact/material.hpp"
 #include "icedem/core/types.hpp"
+#include "icedem/engine/memory.hpp"
 #include "icedem/engine/model.hpp"
 #include "icedem/engine/reduce.hpp"
 #include "icedem/engine/reductions.hpp"
@@ -77,6 +78,8 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
   Index size() const { return n_; }
   std::size_t bond_count() const { return bonds_.i.size(); }
   std::size_t pair_count() const { return contacts_.rows.size(); }
+  /// Element-wall candidate rows of the last rebuild.
+  std::size_t wall_row_count() const { return walls_.triangle.size(); }
   std::uint64_t rebuild_count() const { return rebuilds_; }
   unsigned wall_count() const { return static_cast<unsigned>(wall_info_.size()); }
   const Settings<T>& settings() const { return settings_; }
@@ -336,6 +339,9 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
     add(walls_.status);
     return b;
   }
+  /// Bytes of the shape's table on the backend (a polyhedron's cores; none for a shape without
+  /// one), which device_bytes() leaves out: engine/memory.hpp's estimate counts it.
+  std::size_t table_bytes() const { return std::size_t(shape_table_bytes(table_)); }
 
  protected:
   explicit SimulationQueries(Settings<T> settings) : settings_(settings) {}

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -194,6 +196,82 @@ struct Floes {
   std::vector<Floe<typename Shape::Geometry>> floes;
   double min_clearance = 0;  ///< m, see field()
 };
+
+/// Contact-pair candidates per floe that the memory estimate allows: a floe packed among others
+/// in a plane touches about 6, 3 pairs each counted once; the default runs of `broken_ice_cone`
+/// (30 floes) and `ship_broken_ice` (29) held at most 2.50 and 2.17 per floe at ten samples over
+/// their runs.
+inline constexpr double pairs_per_floe = 3;
+/// Element-wall rows per floe near the structure that the estimate allows: one per triangle
+/// within a floe's reach; the default ship run held 848 rows for its 29 floes (29.2 each, all
+/// of them alongside the 2.4 m hull by then), the cone 133 for 30.
+inline constexpr double wall_rows_per_near_floe = 32;
+
+/// Bytes of one floe's row of the shape's table (a DilatedPolyhedron's core, its buoyant hull and
+/// per-core constants), those of a regular hexagonal prism: a planar Voronoi tessellation's mean
+/// cell has 6 sides (Euler's formula with three cells at each vertex), and Lloyd's iterations
+/// make the cells near hexagons (geometry/floe_field.hpp). Independent of size.
+template <class Shape>
+double floe_table_bytes(const IceParams& p) {
+  std::vector<geometry::Point2> hexagon;
+  for (int k = 0; k < 6; ++k) {
+    const double a = k * math::pi<double> / 3;
+    hexagon.push_back({std::cos(a), std::sin(a)});
+  }
+  const double core = std::max(p.thickness - 2 * dilation(p), 0.0) + 0.1;
+  typename Shape::Table table;
+  table.add(geometry::frame_core(geometry::convex_hull(geometry::extrude(hexagon, -core / 2, core / 2).vertices),
+                                 dilation(p)));
+  return shape_table_bytes(table);
+}
+
+/// The host bytes per floe of the field's build that ModelCounts leaves out: its Voronoi cell
+/// and shrunk core (FloeCell, each a hexagon of Point2 on average), the framed floe the builder
+/// hands to add_element (Floe), and Boost.Polygon's diagram while it is drawn (about 200 B per
+/// seed: FloeFieldParams::max_seeds).
+template <class Shape>
+inline constexpr double floe_build_bytes = double(sizeof(geometry::FloeCell) + 12 * sizeof(geometry::Point2) +
+                                                  sizeof(Floe<typename Shape::Geometry>)) +
+                                           200.0;
+
+/// Refuses, before its Voronoi diagram is drawn, a field of length x width (m) whose model in a
+/// Simulation of type Sim would not fit the host's available memory or, in a CUDA build, the
+/// GPU's free memory (engine/memory.hpp): round(length x width / floe_size^2) floes with the
+/// columns of SimulationColumnBytes<Sim>, pairs_per_floe pairs and a table row each
+/// (floe_table_bytes), wall_rows_per_near_floe wall rows for each floe near the structure (a
+/// mesh of triangles whose plan box the floes cover, at most all of them), and the build's host
+/// copies. Throws io::ParameterError naming the field's size and floe_size.
+template <class Sim>
+void check_field_memory(const IceParams& p, double length, double width, const geometry::TriangleMesh& structure,
+                        std::optional<double> host = available_host_bytes(),
+                        std::optional<double> device = available_device_bytes()) {
+  using Shape = typename Sim::Shape;
+  const double area = p.floe_size * p.floe_size;
+  const double n = std::round(length * width / area);
+  // The floes near the structure: those over its plan (x, y) box widened by a floe on every side.
+  math::Vec3<double> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0};
+  math::Vec3<double> hi = -lo;
+  for (const auto& v : structure.vertices) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), 0};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), 0};
+  }
+  const double near = structure.vertices.empty()
+                          ? 0.0
+                          : std::min(n, (hi.x - lo.x + 2 * p.floe_size) * (hi.y - lo.y + 2 * p.floe_size) / area);
+  const ModelCounts counts{.elements = n,
+                           .pairs = pairs_per_floe * n,
+                           .wall_triangles = double(structure.triangles.size()),
+                           .wall_rows = wall_rows_per_near_floe * near,
+                           .table_bytes = floe_table_bytes<Shape>(p) * n};
+  auto e = estimate_memory_of<SimulationColumnBytes<Sim>>(counts, columns_in_host_memory);
+  e.host_bytes += floe_build_bytes<Shape> * n;
+  char what[200];
+  std::snprintf(what, sizeof what, "a field of %.6g m x %.6g m holds about %.3g floes of floe_size %.6g m", length,
+                width, n, p.floe_size);
+  require_memory<io::ParameterError>(
+      e, what, "make the field smaller or the floes larger (floe_size): the count goes as length x width / floe_size^2",
+      host, device);
+}
 
 /// Frames every floe of `f` (geometry::frame_core: body frame, exact mass properties, buoyant
 /// hull) and places it at its level draft: the core, h - 2 r thick and centred on z = 0, is
@@ -407,11 +485,13 @@ struct BrokenIceCone {
     using Shape = typename Config::shape;
     io::validate(p);
     check(p);
+    auto cone = LevelIceCone::cone_mesh(cone_params(p));
+    broken_ice::check_field_memory<Simulation<Config>>(p, p.field_length, p.field_width, cone);
     auto set = floes<Shape>(p, field(p), front(p) - p.field_length);
     Simulation<Config> sim(settings<typename Config::scalar>(p));
     const auto m = broken_ice::add_materials(sim, p);
     broken_ice::add_floes(sim, std::move(set), m.ice, {p.drift_speed, 0, 0});
-    sim.add_wall(LevelIceCone::cone_mesh(cone_params(p)), m.steel);
+    sim.add_wall(cone, m.steel);
     sim.initialize();
     return sim;
   }

@@ -190,6 +190,7 @@ struct ShipBrokenIce {
     check(p);
     auto hull = hull_mesh(p);
     const ship::Layout l = layout(p, hull);
+    broken_ice::check_field_memory<Simulation<Config>>(p, p.field_length, p.field_width, hull);
     auto set = broken_ice::floes<Shape>(p, broken_ice::field(p, p.field_length, p.field_width), 0.0);
     Settings<T> s;
     s.dt = T(p.dt);

@@ -425,13 +425,8 @@ inline constexpr double pairs_per_sphere = 6.0;
 inline void check_bonded_memory(double n, const std::string& what, const std::string& advice,
                                 std::optional<double> host = available_host_bytes(),
                                 std::optional<double> device = available_device_bytes()) {
-#if defined(__CUDACC__)
-  constexpr bool device_is_host = false;
-#else
-  constexpr bool device_is_host = true;
-#endif
   const auto e = estimate_memory<double, bonds::ParallelBond<double>::State, contact::HertzMindlin<double>::History>(
-      {.elements = n, .bonds = bonds_per_sphere * n, .pairs = pairs_per_sphere * n}, device_is_host);
+      {.elements = n, .bonds = bonds_per_sphere * n, .pairs = pairs_per_sphere * n}, columns_in_host_memory);
   require_memory<io::ParameterError>(e, what, advice, host, device);
 }
 
