@@ -18,6 +18,7 @@
 #       (ship_level_ice_cuda on its defaults), ship-study (ship_level_ice_study_cuda on its defaults),
 #       ship-full (bench/cases/ship_xuelong_fullscale.cfg, packing from .packing-cache, continued
 #       from its checkpoint like cone-full-SEED).
+# PREBUILT=1 uses the programs already in build-gpu (see below) instead of building them.
 # DEADLINE=S cuts every job's limit to end S s after the script's start (a device call's length).
 # PARALLEL=1 runs the jobs at once, each logging to its own file (small cases leave most of the
 # GPU idle; with MPS, when the machine has it, their kernels overlap).
@@ -34,9 +35,23 @@ nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | 
 git describe --always --dirty 2>/dev/null | sed "s/^/commit /" | tee -a "$out/batch.log"
 targets=${TARGETS:-"level_ice_cone_cuda size_effect_study_cuda bonded_slab_cuda"}
 t0=$(date +%s)
-cmake -S . -B $build -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90 -DICEDEM_BUILD_TESTS=ON \
-  -DICEDEM_BUILD_EXAMPLES=ON > "$out/configure.log" 2>&1
-cmake --build $build -j "$(nproc)" --target $targets > "$out/build.log" 2>&1 || { tail -40 "$out/build.log"; exit 1; }
+# PREBUILT=1: the programs were built for sm_90 elsewhere (the CI host has nvcc) and carried in
+# $build, so a short device call spends nothing on compiling; missing ones are still built.
+prebuilt() {
+  local t b
+  for t in $targets; do
+    b=$(find $build -name "$t" -type f -perm -u+x 2> /dev/null | head -1)
+    # Built against another machine's libraries: each must be found here (libcudart, libstdc++).
+    [ -n "$b" ] && ! ldd "$b" | grep -q "not found" || return 1
+  done
+}
+if [ "${PREBUILT:-0}" = 1 ] && prebuilt; then
+  log "prebuilt: $targets"
+else
+  cmake -S . -B $build -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90 -DICEDEM_BUILD_TESTS=ON \
+    -DICEDEM_BUILD_EXAMPLES=ON > "$out/configure.log" 2>&1
+  cmake --build $build -j "$(nproc)" --target $targets > "$out/build.log" 2>&1 || { tail -40 "$out/build.log"; exit 1; }
+fi
 if [ -z "${TARGETS:-}" ] && [ -f examples/cone_parameter_study/main_cuda.cu ]; then
   cmake --build $build -j "$(nproc)" --target cone_parameter_study_cuda >> "$out/build.log" 2>&1 || log "cone_parameter_study_cuda did not build"
 fi

@@ -105,6 +105,23 @@ double max_relative_difference(const std::vector<math::Vec3<double>>& a, const s
 
 }  // namespace
 
+TEST_CASE("cuda: the memory check reads the GPU's free memory and refuses a model above it") {
+  // engine/memory.hpp: in a .cu build available_device_bytes() is cudaMemGetInfo's free bytes;
+  // a host build has none (tests/unit/test_limits.cpp). Free memory is at most the card's total.
+  std::size_t free = 0, total = 0;
+  REQUIRE(cudaMemGetInfo(&free, &total) == cudaSuccess);
+  const auto available = available_device_bytes();
+  REQUIRE(available.has_value());
+  CHECK(*available > 0);
+  CHECK(*available <= double(total));
+  // A model estimated at twice the free bytes is refused as device memory, one at half of them passes.
+  const MemoryEstimate big{.host_bytes = 0, .device_bytes = 2 * *available};
+  CHECK_THROWS_WITH_AS(require_memory(big, "a test model", "none", std::nullopt),
+                       doctest::Contains("of device memory (a test model), the GPU has"), std::invalid_argument);
+  const MemoryEstimate small{.host_bytes = 0, .device_bytes = 0.5 * *available};
+  CHECK_NOTHROW(require_memory(small, "a test model", "none", std::nullopt));
+}
+
 TEST_CASE("cuda: bonded block equals the serial oracle within round-off") {
   // Strong bonds: an elastic impact, so trajectories stay close and differences measure the
   // arithmetic (FMA contraction, sqrt/sin/cos last bits), not chaos.
