@@ -121,6 +121,10 @@ if(ICEDEM_BUILD_TESTS)
   set_tests_properties(example_ship_broken_ice_refuses_bad_input PROPERTIES PASS_REGULAR_EXPRESSION
                        "error: field_width = 0.3 m")
 endif()
+if(ICEDEM_HAVE_CUDA)
+  add_executable(ship_broken_ice_cuda ship_broken_ice/main_cuda.cu)
+  target_link_libraries(ship_broken_ice_cuda PRIVATE icedem::cuda)
+endif()
 icedem_add_example(ship_broken_ice_study ship_broken_ice_study/main.cpp)
 if(ICEDEM_BUILD_TESTS)
   # Smoke run of CI size: the smoke case above at 2 speeds x 2 floe fields (realizations), each

@@ -29,7 +29,9 @@ namespace icedem::geometry {
 struct Point2 {
   double x{};  ///< m
   double y{};  ///< m
-  friend constexpr bool operator==(const Point2&, const Point2&) = default;
+  // Written out, not defaulted: nvcc 13's front end drops a defaulted comparison's body from the
+  // host code it hands on, so a CUDA program calling it fails to link.
+  friend constexpr bool operator==(const Point2& a, const Point2& b) { return a.x == b.x && a.y == b.y; }
 };
 
 /// A Voronoi seed on the integer grid of a floe field, in grid units (FloeField::grid_x, grid_y metres each);
@@ -37,7 +39,11 @@ struct Point2 {
 struct GridPoint {
   std::int32_t x{};  ///< grid units, in [0, FloeField::nx]
   std::int32_t y{};  ///< grid units, in [0, FloeField::ny]
-  friend constexpr auto operator<=>(const GridPoint&, const GridPoint&) = default;
+  // Written out, not defaulted (see Point2).
+  friend constexpr bool operator==(const GridPoint& a, const GridPoint& b) { return a.x == b.x && a.y == b.y; }
+  friend constexpr std::strong_ordering operator<=>(const GridPoint& a, const GridPoint& b) {
+    return a.x != b.x ? a.x <=> b.x : a.y <=> b.y;
+  }
 };
 
 /// Parameters of a Voronoi floe field. The field is the rectangle x in [0, length], y in [-width/2, width/2] (the
