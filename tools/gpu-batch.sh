@@ -16,6 +16,7 @@
 #       stop at a checkpoint before their limit and continue from it when run again on the machine,
 #       cone-study-hH (the study's thickness H alone, into cone_study_hH), ship-default
 #       (ship_level_ice_cuda on its defaults), ship-study (ship_level_ice_study_cuda on its defaults),
+#       ship-broken-default (ship_broken_ice_cuda on its defaults),
 #       ship-full (bench/cases/ship_xuelong_fullscale.cfg, packing from .packing-cache, continued
 #       from its checkpoint like cone-full-SEED).
 # PREBUILT=1 uses the programs already in build-gpu (see below) instead of building them.
@@ -108,6 +109,7 @@ run_job() {
                  packing.cache=.packing-cache wall_limit=$(( limit - 40 )) checkpoint_every=2 output_dir=$runs/$job \
                  $(resume $job) ;;
     ship-default) timeout "$limit" $ex/ship_level_ice_cuda output_dir=$runs/ship_default ;;
+    ship-broken-default) timeout "$limit" $ex/ship_broken_ice_cuda output_dir=$runs/ship_broken_default ;;
     ship-study) timeout "$limit" $ex/ship_level_ice_study_cuda output_dir=$runs/ship_study ;;
     cuda-tests) timeout "$limit" $build/tests/cuda/icedem_cuda_tests --duration=true | tail -25 ;;
     slab) timeout "$limit" $build/bench/bonded_slab_cuda 10000000 100 ;;

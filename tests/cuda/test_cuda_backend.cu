@@ -3,11 +3,15 @@
 #include "support/doctest_config.hpp"
 
 #include "icedem/backends/cuda.hpp"
+#include "icedem/contact/linear_spring_dashpot.hpp"
 #include "icedem/icedem.hpp"
 #include "icedem/integrators/rigid_body_verlet.hpp"
+#include "icedem/scenarios/broken_ice.hpp"
 #include "icedem/scenarios/floating_sheet.hpp"
+#include "icedem/shapes/dilated_polyhedron.hpp"
 #include "support/rounded_box.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -250,4 +254,66 @@ TEST_CASE("cuda: oriented rounded boxes (the shape seam) equal the serial oracle
            qa.z == qd.z;
   }
   CHECK(same);
+}
+
+namespace {
+
+template <class B>
+using FloeConfig = Policies<shapes::DilatedPolyhedron<double>, contact::LinearSpringDashpot<double>,
+                            bonds::NoBond<double>, integrators::RigidBodyVerlet, B>;
+
+/// broken_ice_cone's CI case (tests/physics/test_broken_ice.cpp): 7 floes of about 0.15 m in a
+/// 0.5 m x 0.3 m field drifting at 0.2 m/s against a 0.2 m cone 1 cm ahead.
+scenarios::BrokenIceCone::Params small_floe_field() {
+  scenarios::BrokenIceCone::Params p;
+  p.field_length = 0.5;
+  p.field_width = 0.3;
+  p.floe_size = 0.15;
+  p.diameter = 0.2;
+  p.neck_diameter = 0.1;
+  p.gap = 0.01;
+  p.t_end = 0.4;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("cuda: polyhedron floes against a cone equal the serial oracle and repeat bit for bit") {
+  // Issue 13's acceptance: CUDA bit-identical run to run, within 1e-9 body sizes of Serial after
+  // 1000 steps. The floes' narrow phase (K = 16 keyed points), the cone's features, the rigid-body
+  // step and the panel water all run as device functors here.
+  const auto p = small_floe_field();
+  auto host = scenarios::BrokenIceCone::build<FloeConfig<backends::Serial>>(p);
+  auto dev = scenarios::BrokenIceCone::build<FloeConfig<backends::Cuda>>(p);
+  auto again = scenarios::BrokenIceCone::build<FloeConfig<backends::Cuda>>(p);
+  REQUIRE(host.size() == dev.size());
+  host.run(1000);
+  dev.run(1000);
+  again.run(1000);
+  const auto hs = host.state(), ds = dev.state(), as = again.state();
+  // Body size: the floe size, 0.15 m.
+  CHECK(max_relative_difference(hs.x, ds.x, p.floe_size) < 1e-9);
+  bool same = true;
+  for (std::size_t k = 0; k < as.x.size(); ++k) {
+    const auto qa = again.orientation(static_cast<Index>(k)), qd = dev.orientation(static_cast<Index>(k));
+    same = same && as.x[k] == ds.x[k] && as.v[k] == ds.v[k] && as.w[k] == ds.w[k] && qa.w == qd.w && qa.x == qd.x &&
+           qa.y == qd.y && qa.z == qd.z;
+  }
+  CHECK(same);
+  // Then on past first contact (about 0.15 s): the two device runs give the same load on the
+  // cone bit for bit, and it is a load (the serial run is not compared here: contacts amplify
+  // the round-off apart, as two different machines would).
+  const auto chunk = static_cast<std::uint64_t>(0.005 / dev.dt());
+  double max_fx = 0;
+  bool same_load = true;
+  for (int k = 0; k < 50; ++k) {
+    dev.run(chunk);
+    again.run(chunk);
+    const auto fd = dev.wall_load(0).force, fa = again.wall_load(0).force;
+    max_fx = std::max(max_fx, fd.x);
+    same_load = same_load && fd.x == fa.x && fd.y == fa.y && fd.z == fa.z;
+  }
+  INFO("largest Fx ", max_fx, " N up to t = ", dev.time(), " s");
+  CHECK(max_fx > 0);
+  CHECK(same_load);
 }
