@@ -572,3 +572,119 @@ TEST_CASE("polyhedron contact: two hexagonal prisms meet in 12 points; the cap k
   CHECK(r2.hits[0].g.overlap == doctest::Approx(r2.hits[1].g.overlap).epsilon(1e-12));
   CHECK(check_swap(upper, pa, r, lower, pb, r, r16) == 12);
 }
+
+TEST_CASE("polyhedron: early rejection never rejects a touching pair") {
+  // polyhedra_apart (the rejection in front of the full scan, DilatedPolyhedron::pair_contacts) against the full
+  // scan and the brute-force reference: a pair it rejects must be one the scan finds apart with nothing emitted or
+  // dropped (the status the engine then stores), and one the reference finds no nearer than ra + rb. Pairs: the
+  // random cores of the tests above (a degenerate 1 in 4), at a random distance up to 3 (ra + rb), far (up to the
+  // bounding spheres' sum), just outside and just inside contact (ra + rb times 1 +- 1e-3 ... 1e-12, placed by the
+  // same 1-Lipschitz iteration, run until the reference distance is within 1e-14 m of its target), and
+  // intersecting (one centre near the other's, mostly).
+  std::mt19937_64 rng(20250601);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int pairs = 20000;
+  int rejected = 0, touching = 0, intersecting = 0, beyond = 0, beyond_rejected = 0, near_out = 0,
+      near_out_rejected = 0, near_in = 0, near_in_touching = 0, unplaced = 0;
+  double max_placement_err = 0.0, closest_rejected = 1e300;
+  for (int n = 0; n < pairs; ++n) {
+    const Body a(n % 4 == 3 ? random_degenerate_core(rng) : random_core(rng)), b(random_core(rng));
+    const double ra = 0.01 + 0.2 * u(rng), rb = 0.01 + 0.2 * u(rng), reach = ra + rb;
+    const Pose pa{{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5}, random_rotation(rng)};
+    Pose pb{{}, random_rotation(rng)};
+    const V3 dir = random_unit(rng);
+    const int kind = n % 5;
+    const double tiny = std::pow(10.0, -3.0 - 3.0 * static_cast<int>(u(rng) * 4));  // 1e-3, 1e-6, 1e-9, 1e-12
+    double target = 0.0;
+    bool placed = false;
+    if (kind == 0) target = (0.1 + 2.9 * u(rng)) * reach;
+    if (kind == 1) target = reach + u(rng) * (a.size + b.size);
+    if (kind == 2) target = reach * (1 + tiny);
+    if (kind == 3) target = reach * (1 - tiny);
+    if (kind == 4) {
+      pb.x = pa.x + (0.05 * std::min(a.size, b.size)) * dir;
+    } else {
+      // A line along which the cores never come within the target (neither holds its origin) leaves the pair
+      // unplaced: it still counts for the rejection, not as a near one.
+      double s = a.size + b.size + target;
+      for (int it = 0; it < 200; ++it) {
+        pb.x = pa.x + s * dir;
+        const double d = reference_distance(a, pa, b, pb);
+        if (std::abs(d - target) <= 1e-14) placed = true;
+        if (placed || (kind < 2 && it >= 5) || s < -(a.size + b.size)) break;
+        s -= d - target;
+      }
+    }
+    const bool apart = sh::polyhedra_apart(a.view(), pa, ra, a.size + ra, b.view(), pb, rb, b.size + rb);
+    const Result full = contacts(a, pa, ra, b, pb, rb);
+    // The reference is the cores' distance only where they are disjoint (one centre near the other's may or may
+    // not put them into each other).
+    const double d_ref = full.status.intersecting ? 0.0 : reference_distance(a, pa, b, pb);
+    if (apart) {
+      ++rejected;
+      CHECK(full.status.emitted == 0);
+      CHECK(full.status.dropped == 0);
+      CHECK_FALSE(full.status.intersecting);
+      CHECK(full.status.max_overlap == 0.0);
+      CHECK(d_ref >= reach);
+      closest_rejected = std::min(closest_rejected, d_ref - reach);
+    }
+    if (full.status.emitted > 0) ++touching;
+    if (full.status.intersecting) ++intersecting;
+    if (d_ref > 1.5 * reach) {
+      ++beyond;
+      if (apart) ++beyond_rejected;
+    }
+    if (kind == 2 || kind == 3) {
+      if (placed) max_placement_err = std::max(max_placement_err, std::abs(d_ref - target));
+      unplaced += placed ? 0 : 1;
+    }
+    if (kind == 3 && placed) {
+      ++near_in;
+      if (full.status.emitted > 0) ++near_in_touching;
+    }
+    if (kind == 2 && placed && tiny >= 1e-6) {
+      ++near_out;
+      if (apart) ++near_out_rejected;
+    }
+  }
+  MESSAGE(pairs << " pairs: " << rejected << " rejected, " << touching << " touching and " << intersecting
+                << " intersecting in the full scan; " << beyond_rejected << " of " << beyond
+                << " beyond 1.5 (ra + rb) rejected, " << near_out_rejected << " of " << near_out
+                << " within 1e-3 of ra + rb outside; " << near_in_touching << " of " << near_in
+                << " just inside touching; placed within " << max_placement_err << " m of the targets, " << unplaced
+                << " near ones unplaced; the nearest rejected " << closest_rejected << " m beyond ra + rb");
+  CHECK(max_placement_err <= 1e-14);
+  CHECK(near_in_touching == near_in);
+  CHECK(unplaced < pairs / 20);
+  CHECK(touching > pairs / 4);
+  CHECK(intersecting > pairs / 10);
+  // The rejection is worth its cost: it proves most pairs well apart apart.
+  CHECK(beyond_rejected > beyond / 2);
+}
+
+TEST_CASE("polyhedron: early rejection finds level prism floes side by side apart to within its margin") {
+  // Two level hexagonal prisms (flat floes), side faces parallel at a gap g: the side face's normal is a separating
+  // axis with gap g exactly, so polyhedra_apart proves them apart at g = ra + rb + 1 um, above its margin (1e-9 of
+  // the coordinates' scale: 3e-10 m at the origin, 2.8e-7 m 100 m out), and not at g = ra + rb - 1e-11 m, where the
+  // full scan emits their points.
+  const double r = 0.005;
+  const Body floe(hex_prism(0.1, 0.05, 0.0));
+  const double apothem = 0.1 * std::cos(icedem::math::pi<double> / 6);
+  // The hexagon's corners are at 0, 60, ... degrees: its side faces face 30, 90, ... degrees.
+  const V3 normal{std::cos(icedem::math::pi<double> / 6), std::sin(icedem::math::pi<double> / 6), 0.0};
+  // Both turned about z by the same angle: still parallel faces.
+  const Q q = about({0, 0, 1}, 0.3);
+  for (const V3 x0 : {V3{0.03, 0.02, 0.0}, V3{100.0, -40.0, 0.0}}) {
+    for (const double excess : {1e-6, -1e-11}) {
+      const Pose pa{x0, q}, pb{x0 + icedem::math::rotate(q, (2 * apothem + 2 * r + excess) * normal), q};
+      const bool apart = sh::polyhedra_apart(floe.view(), pa, r, floe.size + r, floe.view(), pb, r, floe.size + r);
+      const Result full = contacts(floe, pa, r, floe, pb, r);
+      CAPTURE(x0.x);
+      CAPTURE(excess);
+      CHECK(apart == (excess > 0));
+      CHECK((full.status.emitted > 0) == (excess < 0));
+      CHECK_FALSE(full.status.intersecting);
+    }
+  }
+}
