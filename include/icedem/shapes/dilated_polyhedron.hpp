@@ -251,7 +251,8 @@ struct DilatedPolyhedron {
   }
 
   /// Contact points of a with b (polyhedron_contacts: keyed feature pairs, ascending keys, the
-  /// K deepest kept), each with its unit normal from a toward b. Cores that intersect emit
+  /// K deepest kept; skipped where polyhedra_apart proves the pair apart, with the same
+  /// result), each with its unit normal from a toward b. Cores that intersect emit
   /// nothing: a deep overlap, beyond r_a + r_b, that no step of a stable run reaches. Returns
   /// what the run guard watches (PairStatus): the cores intersecting, the points dropped beyond
   /// K, and the deepest kept point's overlap over the smaller dilation radius (dimensionless).
@@ -260,8 +261,16 @@ struct DilatedPolyhedron {
                                                const Body<T, Geometry>& b, Emit&& emit) {
     const T m_eff = a.mass * b.mass / (a.mass + b.mass);
     const T ra = t.radius[a.geometry.core], rb = t.radius[b.geometry.core];
-    const PolyhedronContactStatus<T> s = polyhedron_contacts<K>(
-        t.core(a.geometry.core), Pose<T>{a.x, a.q}, ra, t.core(b.geometry.core), Pose<T>{b.x, b.q}, rb, m_eff, emit);
+    const CoreView<T> ca = t.core(a.geometry.core), cb = t.core(b.geometry.core);
+    const Pose<T> pa{a.x, a.q}, pb{b.x, b.q};
+    // Most candidate pairs, within the skin of each other, do not touch: the ship in broken ice's (its default
+    // field, 1.16 s) are 60 a step, 0.33 of them touching. For a pair apart the full scan emits and drops nothing
+    // and finds the cores apart, which is the default status; polyhedra_apart proves 98 % of that run's pairs apart
+    // at about 1/200 of the scan's cost (some 0.1 us against 20 us a pair), and either way the status goes
+    // through the lines below, bit for bit (its distance, 0 when skipped, is not read here).
+    PolyhedronContactStatus<T> s;
+    if (!polyhedra_apart(ca, pa, ra, t.reach[a.geometry.core], cb, pb, rb, t.reach[b.geometry.core]))
+      s = polyhedron_contacts<K>(ca, pa, ra, cb, pb, rb, m_eff, emit);
     PairStatus<T> out;
     out.depth = s.max_overlap / (ra < rb ? ra : rb);
     out.dropped = static_cast<std::uint32_t>(s.dropped);
