@@ -9,6 +9,7 @@
 #include "icedem/scenarios/broken_ice.hpp"
 #include "icedem/scenarios/floating_sheet.hpp"
 #include "icedem/shapes/dilated_polyhedron.hpp"
+#include "support/floe_case.hpp"
 #include "support/rounded_box.hpp"
 
 #include <algorithm>
@@ -262,27 +263,13 @@ template <class B>
 using FloeConfig = Policies<shapes::DilatedPolyhedron<double>, contact::LinearSpringDashpot<double>,
                             bonds::NoBond<double>, integrators::RigidBodyVerlet, B>;
 
-/// broken_ice_cone's CI case (tests/physics/test_broken_ice.cpp): 7 floes of about 0.15 m in a
-/// 0.5 m x 0.3 m field drifting at 0.2 m/s against a 0.2 m cone 1 cm ahead.
-scenarios::BrokenIceCone::Params small_floe_field() {
-  scenarios::BrokenIceCone::Params p;
-  p.field_length = 0.5;
-  p.field_width = 0.3;
-  p.floe_size = 0.15;
-  p.diameter = 0.2;
-  p.neck_diameter = 0.1;
-  p.gap = 0.01;
-  p.t_end = 0.4;
-  return p;
-}
-
 }  // namespace
 
 TEST_CASE("cuda: polyhedron floes against a cone equal the serial oracle and repeat bit for bit") {
   // Issue 13's acceptance: CUDA bit-identical run to run, within 1e-9 body sizes of Serial after
   // 1000 steps. The floes' narrow phase (K = 16 keyed points), the cone's features, the rigid-body
   // step and the panel water all run as device functors here.
-  const auto p = small_floe_field();
+  const auto p = test::small_floe_field();
   auto host = scenarios::BrokenIceCone::build<FloeConfig<backends::Serial>>(p);
   auto dev = scenarios::BrokenIceCone::build<FloeConfig<backends::Cuda>>(p);
   auto again = scenarios::BrokenIceCone::build<FloeConfig<backends::Cuda>>(p);

@@ -20,6 +20,7 @@
 #include "icedem/scenarios/broken_ice.hpp"
 #include "icedem/shapes/dilated_polyhedron.hpp"
 #include "support/core_distance.hpp"
+#include "support/floe_case.hpp"
 
 namespace {
 
@@ -32,15 +33,9 @@ using Config = Policies<Poly, contact::LinearSpringDashpot<double>, bonds::NoBon
 using Scenario = scenarios::BrokenIceCone;
 constexpr double g = 9.81;  // m/s^2, Settings' default gravity
 
-/// The CI case: 7 floes of about 0.15 m in a 0.5 m x 0.3 m field against a 0.2 m cone.
+/// The CI case (tests/support/floe_case.hpp) with its run time and output folder.
 Scenario::Params small(const std::string& dir) {
-  Scenario::Params p;
-  p.field_length = 0.5;
-  p.field_width = 0.3;
-  p.floe_size = 0.15;
-  p.diameter = 0.2;
-  p.neck_diameter = 0.1;
-  p.gap = 0.01;
+  Scenario::Params p = test::small_floe_field();
   p.t_end = 0.4;  // s: first contact near 0.15 s
   p.output_dir = (std::filesystem::temp_directory_path() / dir).string();
   return p;

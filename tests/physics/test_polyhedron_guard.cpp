@@ -16,6 +16,7 @@
 #include "icedem/probes/guard.hpp"
 #include "icedem/scenarios/broken_ice.hpp"
 #include "icedem/shapes/dilated_polyhedron.hpp"
+#include "support/floe_case.hpp"
 
 namespace {
 
@@ -242,19 +243,13 @@ TEST_CASE("polyhedron guard: a tilted box on a larger one keeps its two deeper c
 }
 
 TEST_CASE("polyhedron guard: level floes side by side are not taken for intersecting") {
-  // The broken-ice CI field (tests/physics/test_broken_ice.cpp small(): 7 Voronoi floes, cores
+  // The broken-ice CI field (tests/support/floe_case.hpp: 7 Voronoi floes, cores
   // at least 3.4 cm apart, all drifting at U = 0.2 m/s): no two cores can meet in the first
   // 0.02 s. Before shapes::detail::separating_axis, a pair 4.4 cm apart with coplanar faces
   // failed the narrow phase's separation test on round-off at step 1 and was counted
   // intersecting (its contact would have been lost had it been within reach).
   using Scenario = icedem::scenarios::BrokenIceCone;
-  Scenario::Params p;
-  p.field_length = 0.5;
-  p.field_width = 0.3;
-  p.floe_size = 0.15;
-  p.diameter = 0.2;
-  p.neck_diameter = 0.1;
-  p.gap = 0.01;
+  const Scenario::Params p = icedem::test::small_floe_field();
   auto sim = Scenario::build<Config<16>>(p);
   const auto steps = static_cast<std::uint64_t>(0.02 / sim.dt());
   Index worst = 0;
