@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -74,6 +75,19 @@ struct ReservedKey {
   template <class V>
   void describe(V& v) {
     v("config", config, "", "clashes with --config");
+  }
+};
+
+// Integers whose ranges reach 2^53, where doubles stop holding every integer, or end between two.
+struct Seeds {
+  std::uint64_t seed = 1;
+  long long offset = 0;
+  int layers = 3;
+  template <class V>
+  void describe(V& v) {
+    v("seed", seed, "-", io::range(0.0, 9007199254740992.0), "random seed");
+    v("offset", offset, "-", io::above(-9007199254740992.0).below(9007199254740992.0), "signed");
+    v("layers", layers, "-", io::above(0.5).upto(3.5), "a fractional bound");
   }
 };
 
@@ -210,6 +224,32 @@ TEST_CASE("out-of-range values are refused with key, value, range and unit") {
   const auto cfg = temp_file("range.cfg", "ice.thickness = 0.5\nt_end = -3\n");
   CHECK(error_of({"--config=" + cfg.string()}) ==
         "parameter t_end = \"-3\" (from " + cfg.string() + ":2) is out of range: allowed (0, inf) s");
+}
+
+TEST_CASE("an integer is compared with its range exactly, beyond the 2^53 a double holds") {
+  // Found by tools/hostile-inputs.sh: seed = 9007199254740993 (2^53 + 1) passed the range
+  // [0, 2^53] of the floe field's seed as double(x), which rounds it to 2^53.
+  CHECK(error_of<Seeds>({"seed=9007199254740992"}).empty());
+  CHECK(error_of<Seeds>({"seed=9007199254740993"}) ==
+        "parameter seed = \"9007199254740993\" (from command line "
+        "argument 1) is out of range: allowed [0, 9007199254740992]");
+  CHECK(contains(error_of<Seeds>({"seed=18446744073709551615"}), "is out of range"));
+  CHECK(error_of<Seeds>({"offset=9007199254740991"}).empty());
+  CHECK(contains(error_of<Seeds>({"offset=9007199254740993"}), "is out of range"));
+  CHECK(contains(error_of<Seeds>({"offset=-9007199254740993"}), "is out of range"));
+  CHECK(contains(error_of<Seeds>({"offset=-9223372036854775808"}), "is out of range"));
+  CHECK(error_of<Seeds>({"layers=1"}).empty());
+  CHECK(error_of<Seeds>({"layers=3"}).empty());
+  CHECK(contains(error_of<Seeds>({"layers=0"}), "is out of range"));
+  CHECK(contains(error_of<Seeds>({"layers=4"}), "is out of range"));
+  // The bounds beyond the type's own range: every value of it inside, or none.
+  CHECK(io::range(-1e300, 1e300).contains(std::numeric_limits<std::int64_t>::min()));
+  CHECK(io::range(-1e300, 1e300).contains(std::numeric_limits<std::uint64_t>::max()));
+  CHECK_FALSE(io::at_least(1e300).contains(std::numeric_limits<std::uint64_t>::max()));
+  CHECK_FALSE(io::upto(-1.0).contains(std::uint64_t{0}));
+  CHECK(io::above(-0.5).contains(std::uint64_t{0}));
+  CHECK_FALSE(io::below(0.0).contains(0));
+  CHECK(io::upto(0.0).contains(0));
 }
 
 TEST_CASE("malformed numbers are refused") {

@@ -10,6 +10,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <cstdlib>
 #include <filesystem>
@@ -66,7 +67,9 @@ std::string format_number(T x) {
 
 /// Interval of allowed values of a numeric parameter; each end is open, closed or absent (infinite).
 /// Built by chaining, e.g. `io::above(0.0).upto(10.0)` is (0, 10]. Bounds are doubles, so integer
-/// bounds are exact up to 2^53. NaN and infinities are never inside a range.
+/// bounds are exact up to 2^53; an integer value is compared with them exactly (2^53 + 1 is
+/// above a bound of 2^53, which it would not be as a double). NaN and infinities are never
+/// inside a range.
 class Range {
  public:
   /// The whole real line: every finite value.
@@ -86,6 +89,15 @@ class Range {
     if (!std::isfinite(x)) return false;
     const bool lo_ok = lo_closed_ ? x >= lo_ : x > lo_;
     const bool hi_ok = hi_closed_ ? x <= hi_ : x < hi_;
+    return lo_ok && hi_ok;
+  }
+
+  /// True if the integer x lies inside, compared with the bounds exactly.
+  template <std::integral I>
+  [[nodiscard]] bool contains(I x) const {
+    const double inf = std::numeric_limits<double>::infinity();
+    const bool lo_ok = lo_ == -inf || (lo_closed_ ? compare(x, lo_) >= 0 : compare(x, lo_) > 0);
+    const bool hi_ok = hi_ == inf || (hi_closed_ ? compare(x, hi_) <= 0 : compare(x, hi_) < 0);
     return lo_ok && hi_ok;
   }
 
@@ -121,6 +133,21 @@ class Range {
   }
 
  private:
+  /// -1, 0 or 1 as the integer x lies below, at or above the finite bound b, exactly: b is
+  /// compared with I's range first (2^digits is I's maximum + 1, exact in a double), then its
+  /// floor, an integer in that range, with x in I.
+  template <std::integral I>
+  static int compare(I x, double b) {
+    const double end = std::ldexp(1.0, std::numeric_limits<I>::digits);
+    const double start = std::is_signed_v<I> ? -end : 0.0;
+    if (b >= end) return -1;
+    if (b < start) return 1;
+    const double f = std::floor(b);
+    const I fi = static_cast<I>(f);
+    if (x != fi) return x < fi ? -1 : 1;
+    return f == b ? 0 : -1;  // x is floor(b), below a b with a fraction
+  }
+
   constexpr Range with_lower(double lo, bool closed) const {
     Range r = *this;
     r.lo_ = lo;
@@ -351,7 +378,12 @@ class SchemaBuilder {
     if (range.empty())
       throw std::logic_error("icedem::io schema: parameter " + e.key + " has an empty range " + range.to_string());
     e.allowed = range.to_string(unit);
-    e.allowed_now = [&value, range] { return range.contains(static_cast<double>(value)); };
+    e.allowed_now = [&value, range] {
+      if constexpr (std::is_integral_v<T>)
+        return range.contains(value);
+      else
+        return range.contains(static_cast<double>(value));
+    };
     add(std::move(e));
   }
 
