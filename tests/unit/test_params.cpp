@@ -400,6 +400,22 @@ TEST_CASE("config-file errors name the file and line") {
       contains(error_of({"--config=/dev/zero"}), "\"/dev/zero\" (from command line argument 1) is not a regular file"));
 }
 
+TEST_CASE("a damaged config file's bytes are shown escaped and cut short, so the message keeps its file and line") {
+  // Found by tools/hostile-inputs.sh: a NUL byte in a value ended the message there (what() is
+  // a C string), before the file and the line; a file of random bytes sent them to the terminal.
+  const auto nul = temp_file("nul.cfg", std::string("ice.thickness = 0.1\0x\n", 22));
+  CHECK(error_of({"--config=" + nul.string()}) ==
+        "parameter ice.thickness = \"0.1\\x00x\" (from " + nul.string() +
+            ":1) is not a valid double: expected a number such as 0.5 or 2e-3; allowed (0, 10] m");
+  const auto key = temp_file("key.cfg", std::string("thick\x1b[2Jness = 1\n"));
+  CHECK(contains(error_of({"--config=" + key.string()}),
+                 "unknown parameter \"thick\\x1b[2Jness\" (from " + key.string() + ":1)"));
+  // A long line is cut at 200 bytes (its trailing CR is trimmed with the blanks).
+  const auto line = temp_file("line.cfg", std::string(1000, 'a') + "\r\n");
+  const std::string m = error_of({"--config=" + line.string()});
+  CHECK(m == line.string() + ":1: expected \"key = value\", got \"" + std::string(200, 'a') + "... (1000 bytes)\"");
+}
+
 TEST_CASE("every value is validated, defaults included; validate rechecks edits in code") {
   CHECK(error_of<BadDefault>({}) ==
         "parameter radius = \"-1\" (from default value) is out of range: allowed (0, inf) m");

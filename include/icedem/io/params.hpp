@@ -12,6 +12,7 @@
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -509,13 +510,34 @@ inline std::string closest_key(std::string_view unknown, const std::vector<Entry
   return best;
 }
 
+/// Text from the input (a key, a value, a config line) as a message shows it: control bytes (a
+/// NUL, a carriage return, an escape) as \xNN, and cut after 200 bytes with the length in all, so
+/// that a damaged or binary file can neither end the message early (what() is a C string) nor
+/// send control codes or megabytes to the terminal.
+inline std::string shown(std::string_view s) {
+  constexpr std::size_t max_bytes = 200;
+  std::string r;
+  for (const char ch : s.substr(0, max_bytes)) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7f) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\x%02x", static_cast<unsigned>(c));
+      r += b;
+    } else {
+      r += ch;
+    }
+  }
+  if (s.size() > max_bytes) r += "... (" + std::to_string(s.size()) + " bytes)";
+  return r;
+}
+
 inline std::string from_clause(std::string_view source) {
   return source.empty() ? std::string() : " (from " + std::string(source) + ")";
 }
 
 [[noreturn]] inline void throw_unknown(std::string_view key, std::string_view source,
                                        const std::vector<Entry>& entries) {
-  std::string msg = "unknown parameter \"" + std::string(key) + "\"" + from_clause(source);
+  std::string msg = "unknown parameter \"" + shown(key) + "\"" + from_clause(source);
   if (!entries.empty()) msg += "; did you mean \"" + closest_key(key, entries) + "\"?";
   msg += " Run with --help to list all parameters.";
   throw ParameterError(msg);
@@ -523,7 +545,7 @@ inline std::string from_clause(std::string_view source) {
 
 [[noreturn]] inline void throw_not_allowed(const Entry& e, std::string_view value, std::string_view source) {
   const bool is_enum = e.allowed.rfind("one of", 0) == 0;
-  std::string msg = "parameter " + e.key + " = \"" + std::string(value) + "\"" + from_clause(source);
+  std::string msg = "parameter " + e.key + " = \"" + shown(value) + "\"" + from_clause(source);
   msg += is_enum ? " is not allowed: expected " + e.allowed : " is out of range: allowed " + e.allowed;
   throw ParameterError(msg);
 }
@@ -531,8 +553,8 @@ inline std::string from_clause(std::string_view source) {
 /// Parses and assigns one value, then range-checks it, so an error names where the value came from.
 inline void apply_value(const Entry& e, std::string_view value, std::string_view source) {
   if (auto reason = e.parse(value)) {
-    std::string msg = "parameter " + e.key + " = \"" + std::string(value) + "\"" + from_clause(source) +
-                      " is not a valid " + e.type + ": " + *reason;
+    std::string msg = "parameter " + e.key + " = \"" + shown(value) + "\"" + from_clause(source) + " is not a valid " +
+                      e.type + ": " + *reason;
     if (!e.allowed.empty()) msg += "; allowed " + e.allowed;
     throw ParameterError(msg);
   }
@@ -570,10 +592,10 @@ inline void apply_config_file(const std::string& path, std::string_view from, co
   // file, or never end.
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw ParameterError("config file \"" + path + "\"" + from_clause(from) +
+    throw ParameterError("config file \"" + shown(path) + "\"" + from_clause(from) +
                          " is not a regular file (a directory, device or pipe); give a key = value file");
   std::ifstream in(path);
-  if (!in) throw ParameterError("cannot open config file \"" + path + "\"" + from_clause(from));
+  if (!in) throw ParameterError("cannot open config file \"" + shown(path) + "\"" + from_clause(from));
   std::map<std::string, std::size_t> seen;
   std::string line;
   std::size_t line_no = 0;
@@ -583,17 +605,16 @@ inline void apply_config_file(const std::string& path, std::string_view from, co
     if (line_no == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM from editors
     text = trim(text);
     if (text.empty() || text.front() == '#') continue;
-    const std::string where = path + ":" + std::to_string(line_no);
+    const std::string where = shown(path) + ":" + std::to_string(line_no);
     const auto eq = text.find('=');
     if (eq == std::string_view::npos)
-      throw ParameterError(where + ": expected \"key = value\", got \"" + std::string(text) + "\"");
+      throw ParameterError(where + ": expected \"key = value\", got \"" + shown(text) + "\"");
     const std::string key(trim(text.substr(0, eq)));
     if (key.empty()) throw ParameterError(where + ": missing key before '='");
     if (key == "config") throw ParameterError(where + ": a config file cannot include another (config = ...)");
     const auto value = config_value(text.substr(eq + 1));
     if (!value)
-      throw ParameterError(where + ": unterminated quote or text after the closing quote in \"" + std::string(text) +
-                           "\"");
+      throw ParameterError(where + ": unterminated quote or text after the closing quote in \"" + shown(text) + "\"");
     const Entry* e = find_entry(entries, key);
     if (e == nullptr) throw_unknown(key, where, entries);
     if (const auto it = seen.find(key); it != seen.end())
@@ -651,7 +672,7 @@ ParseOutcome parse_args(P& params, const std::vector<std::string>& args) {
     if (dashed)
       a.remove_prefix(2);
     else if (a.starts_with("-"))
-      throw ParameterError("unrecognised option \"" + args[i] + "\" (" + where +
+      throw ParameterError("unrecognised option \"" + detail::shown(args[i]) + "\" (" + where +
                            "): write key=value or --key=value; run with --help to list all parameters");
     const auto eq = a.find('=');
     const std::string key(detail::trim(a.substr(0, eq)));
