@@ -51,6 +51,39 @@ TEST_CASE("run times: a record interval, frame interval or dt that gives no reco
   CHECK(refusal(r, 2.0, 0.0).empty());
 }
 
+TEST_CASE("the cone refuses, before any work, what its design codes or its water would refuse later") {
+  // Found by tools/hostile-inputs.sh: structure_friction = 0.6 or cone_angle = 85 ran the whole
+  // job and then failed in its summary's ISO 19906 check (issue 15); ice_density = 2000 was
+  // refused by the floating sheet's builder without the key's name.
+  using Cone = scenarios::LevelIceCone;
+  const auto refusal_of = [](auto edit) {
+    Cone::Params p;
+    edit(p);
+    try {
+      Cone::check(p);
+    } catch (const io::ParameterError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(refusal_of([](Cone::Params&) {}).empty());
+  const std::string friction = refusal_of([](Cone::Params& p) { p.structure_friction = 0.6; });
+  INFO(friction);
+  CHECK(friction.find("the design codes (ISO 19906, Ralston) refuse this cone and ice: iso19906_cone: "
+                      "ice_structure_friction must be in [0, min(tan, cot)(cone_angle)) = [0, 0.577350), got 0.6") ==
+        0);
+  CHECK(friction.find("check structure_friction = 0.6 and cone_angle = 60 deg") != std::string::npos);
+  const std::string steep = refusal_of([](Cone::Params& p) { p.cone_angle = 85; });
+  CHECK(steep.find("check structure_friction = 0.12 and cone_angle = 85 deg") != std::string::npos);
+  // Water of 1e300 kg/m^3: ISO's Hb exceeds the sheet's strength; the key is among the inputs named.
+  const std::string dense = refusal_of([](Cone::Params& p) { p.water_density = 1e300; });
+  CHECK(dense.find("Hb / (flexural_strength lc h) < 1") != std::string::npos);
+  CHECK(dense.find("water_density") != std::string::npos);
+  CHECK(refusal_of([](Cone::Params& p) { p.ice_density = 2000; }) ==
+        "ice_density = 2000 kg/m^3 must be below water_density = 1025 kg/m^3 for the ice to float; allowed range (0, "
+        "water_density)");
+}
+
 TEST_CASE("memory: bytes per element and bond from the columns, and the refusal names the need and the machine") {
   using B = ColumnBytes<double, bonds::ParallelBond<double>::State, contact::HertzMindlin<double>::History>;
   // 7 Vec3 + 4 doubles + material + flags + water cell (3 doubles) + cell key, id, begin, end

@@ -148,6 +148,14 @@ inline void check_layers(const LevelIceParams& ice) {
                " m; allowed range [", 2 * ice.radius * (1 + 2 * std::sqrt(2.0 / 3.0)), ", 10] m");
 }
 
+/// The ice must float: ice_density below water_density. Throws io::ParameterError naming both
+/// keys and the allowed range (floating_sheet's own check names neither key).
+inline void check_floats(const LevelIceParams& ice, const WaterParams& water) {
+  if (!(ice.ice_density < water.water_density))
+    io::refuse("ice_density = ", ice.ice_density, " kg/m^3 must be below water_density = ", water.water_density,
+               " kg/m^3 for the ice to float; allowed range (0, water_density)");
+}
+
 /// Spheres in a sheet of ice over length x width (m), from its volume, the packing's solid
 /// fraction and the mean sphere volume, without placing them: HCP and the jittered lattice at
 /// their densest, pi / (3 sqrt 2) = 0.7405 (an upper bound: the box's faces cut whole rows off);

@@ -146,6 +146,7 @@ struct LevelIceCone {
       io::refuse("neck_diameter = ", p.neck_diameter, " m must be below diameter = ", p.diameter,
                  " m (allowed range (0, diameter))");
     level_ice::check_layers(p);
+    level_ice::check_floats(p, p);
     p.check_times(p.t_end, p.frame_every);
     if (p.sheet_width < p.diameter)
       io::refuse("sheet_width = ", p.sheet_width, " m is narrower than the cone diameter ", p.diameter,
@@ -186,6 +187,18 @@ struct LevelIceCone {
     if (p.sink_distance > 0 && p.sink_distance <= p.diameter / 2)
       io::refuse("sink_distance = ", p.sink_distance, " m lies inside the cone's waterline radius ", p.diameter / 2,
                  " m; allowed range (", p.diameter / 2, ", inf) m, or 0");
+    // The design codes' own limits (ISO 19906: a friction below min(tan, cot) of the cone
+    // angle, a rubble slope no steeper than the cone, Hb below the sheet's strength; Ralston:
+    // 1 - g_r mu > 0), before the run rather than in its summary. Their message names their own
+    // inputs; the keys that feed them follow, the usual culprits first.
+    try {
+      (void)design_loads(p);
+    } catch (const std::invalid_argument& e) {
+      io::refuse("the design codes (ISO 19906, Ralston) refuse this cone and ice: ", e.what(),
+                 "; check structure_friction = ", p.structure_friction, " and cone_angle = ", p.cone_angle,
+                 " deg (their inputs also: diameter, neck_diameter, thickness, ice_friction, flexural_strength, "
+                 "youngs_modulus, ice_density, water_density, rubble_height)");
+    }
   }
 
   /// Drift speed at time t (the linear start-up ramp), m/s, and the distance drifted by t, m.

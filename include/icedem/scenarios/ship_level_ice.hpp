@@ -125,9 +125,7 @@ struct ShipLevelIce {
   /// Checks no single range can express; refused before any work starts (io::ParameterError).
   static void check(const Params& p) {
     level_ice::check_layers(p);
-    if (!(p.ice_density < p.water_density))
-      io::refuse("ice_density = ", p.ice_density, " kg/m^3 must be below water_density = ", p.water_density,
-                 " kg/m^3 for the ice to float; allowed range (0, water_density)");
+    level_ice::check_floats(p, p);
     const auto hull = hull_mesh(p);
     const auto box = geometry::bounding_box(hull);
     const double band = p.edge_hold ? hold_band(p) : 0.0;
