@@ -234,6 +234,43 @@ TEST_CASE("checkpoint trust: a NaN position or velocity, or a healed bond, is re
     const auto m = refusal(bad, "icedem_trust_heal.bin");
     CHECK_MESSAGE(m.find("bond " + std::to_string(b) + " is broken without a break step") != std::string::npos, m);
   }
+  {
+    // Found by tools/hostile-inputs.sh: a position of 1e300 m was restored; the run went on
+    // with the element's bonds torn and said nothing.
+    auto bad = good;
+    put<double>(bad, record_data(good, "x") + 4 * 24, 1e300);  // element 4, x
+    reseal(bad);
+    const auto m = refusal(bad, "icedem_trust_far.bin");
+    CHECK_MESSAGE(m.find("is damaged: the position of element 4 (1.0000000000000001e+300, ") != std::string::npos, m);
+    CHECK_MESSAGE(m.find(") m lies beyond the 10000000 m a model can reach") != std::string::npos, m);
+  }
+  // Found by tools/hostile-inputs.sh: a NaN in a bond's state was restored, and the run guard
+  // then blamed the time step; a NaN in a contact history was restored unseen.
+  {
+    auto bad = good;
+    put<double>(bad, record_data(good, "bond_state") + 5 * sizeof(Config::bond::State),
+                std::numeric_limits<double>::quiet_NaN());  // bond 5's rest length
+    reseal(bad);
+    const auto m = refusal(bad, "icedem_trust_bond_state.bin");
+    CHECK_MESSAGE(m.find("is damaged: the state of bond 5 is not finite") != std::string::npos, m);
+  }
+  {
+    auto bad = good;
+    put<double>(bad, record_data(good, "bond_history") + 8, std::numeric_limits<double>::infinity());
+    reseal(bad);
+    const auto m = refusal(bad, "icedem_trust_bond_history.bin");
+    CHECK_MESSAGE(m.find("is damaged: the contact history of bond 0 is not finite") != std::string::npos, m);
+  }
+  {
+    auto bad = good;
+    const std::size_t at = record_data(good, "wall_history");
+    REQUIRE(get<std::uint64_t>(good, at - 8) > 0);  // the count before the data: wall contacts there are
+    put<double>(bad, at, std::numeric_limits<double>::quiet_NaN());
+    reseal(bad);
+    const auto m = refusal(bad, "icedem_trust_wall_history.bin");
+    CHECK_MESSAGE(m.find("is damaged: the contact history of wall contact slot 0 is not finite") != std::string::npos,
+                  m);
+  }
 }
 
 TEST_CASE("checkpoint trust: a resume with another drift_speed or ramp_time is refused, params.cfg edited or not") {

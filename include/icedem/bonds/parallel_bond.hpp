@@ -50,6 +50,14 @@ struct ParallelBond {
     math::Vec3<T> shear_force;  ///< N, on i
     math::Vec3<T> moment;       ///< N m, twisting + bending couple on i
     BreakMode mode = BreakMode::intact;
+    /// True if every number is finite (a checkpoint's state is checked before a step reads it).
+    ICEDEM_HD bool finite() const {
+      using std::isfinite;
+      const math::Vec3<T> v[3] = {normal, shear_force, moment};
+      bool ok = isfinite(length0) && isfinite(radius);
+      for (const auto& u : v) ok = ok && isfinite(u.x) && isfinite(u.y) && isfinite(u.z);
+      return ok;
+    }
   };
 
   /// Whether the law needs the elements' masses (BondKinematics::mi .. ij): any dashpot on.

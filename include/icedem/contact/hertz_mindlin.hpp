@@ -15,6 +15,12 @@ template <class T>
 struct TangentialHistory {
   math::Vec3<T> shear;    ///< accumulated tangential displacement of j relative to i, m
   math::Vec3<T> rolling;  ///< rolling spring moment on i, N m
+  /// True if every number is finite (a checkpoint's history is checked before a step reads it).
+  ICEDEM_HD bool finite() const {
+    using std::isfinite;
+    return isfinite(shear.x) && isfinite(shear.y) && isfinite(shear.z) && isfinite(rolling.x) && isfinite(rolling.y) &&
+           isfinite(rolling.z);
+  }
 };
 
 /// Rotates a history vector into the current tangent plane, keeping its length (objectivity

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "icedem/bonds/concepts.hpp"
@@ -22,6 +23,10 @@ namespace icedem::detail {
 
 /// Save, restore and fingerprint of a Simulation (a friend of it: it reads the state as is).
 struct Checkpoint {
+  /// The largest coordinate a restored position may have, m (geometry::stl_max_coordinate's
+  /// bound: more than the Earth's radius).
+  static constexpr double max_coordinate = 1e7;
+
   /// Writes everything a step reads before it writes it (element state, pair and wall-contact
   /// lists with their histories and outputs, bond states and break log, clocks, the current),
   /// so that a simulation built the same way and restored from the file continues bit for bit
@@ -95,6 +100,8 @@ struct Checkpoint {
   /// check_run throws on (when given); and contents no run can produce: a time that is not
   /// step x dt (the one invariant step() keeps), negative or not finite, a rebuild count or a
   /// build time beyond the step, positions, velocities, forces or loads that are not finite,
+  /// a position beyond max_coordinate,
+  /// bond states and contact histories that are not finite (where their types say: finite()),
   /// lists that do not fit together, flags, bond breaks or pair statuses that no run could give.
   template <class Sim>
   static void restore(Sim& s, const std::filesystem::path& path,
@@ -203,6 +210,13 @@ struct Checkpoint {
           bad(std::string(what) + " of " + of + " " + std::to_string(k) + " is not finite (NaN or inf)");
     };
     all_finite(x, "the position", "element");
+    // A finite position no model reaches (the STL reader's bound: beyond the Earth's radius):
+    // an edit, not a state; the run would go on with the element's bonds torn and no word.
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (!(std::abs(x[k].x) <= max_coordinate && std::abs(x[k].y) <= max_coordinate &&
+            std::abs(x[k].z) <= max_coordinate))
+        bad("the position of element " + std::to_string(k) + " (" + num(x[k].x) + ", " + num(x[k].y) + ", " +
+            num(x[k].z) + ") m lies beyond the " + num(max_coordinate) + " m a model can reach");
     all_finite(v, "the velocity", "element");
     all_finite(w, "the angular velocity", "element");
     all_finite(f, "the force", "element");
@@ -231,6 +245,20 @@ struct Checkpoint {
     all_finite(wf, "the force", "wall contact");
     all_finite(wm, "the moment", "wall contact");
     all_finite(wt, "the torque", "wall contact");
+    // What the laws keep between steps (a bond's geometry and loads, a contact's spring), where
+    // their types can say (finite()): a NaN there reaches the forces in the first step, and the
+    // run guard would blame the time step.
+    auto states_finite = [&](const auto& states, const char* what, const char* of) {
+      using S = typename std::decay_t<decltype(states)>::value_type;
+      if constexpr (requires(const S& st) { st.finite(); })
+        for (std::size_t k = 0; k < states.size(); ++k)
+          if (!states[k].finite())
+            bad(std::string(what) + " of " + of + " " + std::to_string(k) + " is not finite (NaN or inf)");
+    };
+    states_finite(bstate, "the state", "bond");
+    states_finite(bhist, "the contact history", "bond");
+    states_finite(phist, "the contact history", "pair slot");
+    states_finite(whist, "the contact history", "wall contact slot");
     // A bond is broken exactly when it has a break step, one of the steps taken; its break
     // point is then a place.
     for (std::int64_t b = 0; b < nb; ++b) {

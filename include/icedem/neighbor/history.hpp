@@ -15,6 +15,13 @@ template <class History>
 struct KeyedHistory {
   History history{};
   unsigned key = 0;
+  /// True if the history's numbers are finite, where its type can say (History::finite()).
+  ICEDEM_HD bool finite() const {
+    if constexpr (requires { history.finite(); })
+      return history.finite();
+    else
+      return true;
+  }
 };
 
 /// Carries contact history from the old rows to the new ones by key (element, partner); a
