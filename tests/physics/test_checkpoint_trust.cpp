@@ -297,8 +297,10 @@ TEST_CASE("checkpoint trust: a resume with another drift_speed or ramp_time is r
     auto q = p;
     q.drift_speed = 0.6;
     auto sim = Cone::build<Config>(q);
-    // params.cfg as the run wrote it: its check names the key.
+    // params.cfg as the run wrote it: its check names the key and the file.
     CHECK_THROWS_WITH_AS(Cone::run(sim, q, log), doctest::Contains("drift_speed (0.5 -> 0.6)"), io::ParameterError);
+    const std::string its_cfg = "(its " + cfg.string() + ")";
+    CHECK_THROWS_WITH_AS(Cone::run(sim, q, log), doctest::Contains(its_cfg.c_str()), io::ParameterError);
     // params.cfg edited to match: the checkpoint's own copy of the parameters refuses.
     edit_cfg("\ndrift_speed = 0.5\n", "\ndrift_speed = 0.6\n");
     CHECK_THROWS_WITH_AS(Cone::run(sim, q, log),
@@ -313,6 +315,13 @@ TEST_CASE("checkpoint trust: a resume with another drift_speed or ramp_time is r
     edit_cfg("\nramp_time = 0.05\n", "\nramp_time = 0.04\n");
     auto sim = Cone::build<Config>(q);
     CHECK_THROWS_WITH_AS(Cone::run(sim, q, log), doctest::Contains("ramp_time (0.05 -> 0.04)"), io::ParameterError);
+  }
+  {
+    // params.cfg emptied: refused as empty, not as a run of every default (found by
+    // tools/hostile-inputs.sh: the message listed the keys the run had set, naming no file).
+    std::ofstream(cfg, std::ios::trunc).flush();
+    auto sim = Cone::build<Config>(p);
+    CHECK_THROWS_WITH_AS(Cone::run(sim, p, log), doctest::Contains("params.cfg is empty"), io::ParameterError);
   }
   {
     // A checkpoint of the library call (no parameters stored) is no checkpoint of this program.

@@ -114,13 +114,18 @@ void check_resume_params(const Params& p, const std::filesystem::path& cfg, RunC
   if (!std::filesystem::exists(cfg))
     throw io::ParameterError("resume = 1: " + cfg.string() +
                              " is missing (the run that wrote the checkpoint records its parameters there)");
+  // An emptied file would read as the defaults and list every key the run had set.
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(cfg, ec) && std::filesystem::file_size(cfg, ec) == 0 && !ec)
+    throw io::ParameterError("resume = 1: " + cfg.string() +
+                             " is empty (the run that wrote the checkpoint records its parameters there)");
   Params old{};
   io::parse_args(old, {"--config=" + cfg.string()});
   const std::string diff =
       detail::parameter_diff(detail::physics_values(old, run_control), detail::physics_values(p, run_control));
   if (!diff.empty())
-    throw io::ParameterError("resume = 1 with other parameters than the run that wrote the checkpoint:" + diff +
-                             "; only " + allowed + " may change");
+    throw io::ParameterError("resume = 1 with other parameters than the run that wrote the checkpoint (its " +
+                             cfg.string() + "):" + diff + "; only " + allowed + " may change");
 }
 
 /// Continues sim from the checkpoint at `path` (icedem::restore_checkpoint: checksum, version,
