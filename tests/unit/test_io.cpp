@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "icedem/io/archive.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/file.hpp"
 #include "icedem/io/plot.hpp"
@@ -266,6 +267,46 @@ TEST_CASE("a failed write is an error naming the file: full disk, a folder that 
   io::CsvWriter::write_file(dir / "summary.csv", {"a", "b"}, {{1.0, 2.0}, {3.0, 4.5}});
   CHECK(slurp(dir / "summary.csv") == "a,b\n1,2\n3,4.5\n");
   CHECK_FALSE(std::filesystem::exists(dir / "summary.csv.tmp"));
+}
+
+TEST_CASE("a checkpoint archive that cannot be written names the file and the reason, and leaves the old one") {
+  // Found by tools/hostile-inputs.sh: a full disk at a checkpoint said "writing
+  // checkpoint.bin.tmp failed (disk full?)" whatever the reason, and left the temporary behind.
+  const auto dir = temp_dir("archive_failures");
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "checkpoint.bin";
+  {
+    io::ArchiveWriter a(file);
+    a.value("step", std::uint64_t{7});
+    a.commit();
+  }
+  const std::string first = slurp(file);
+  // Never committed (an exception while writing): no temporary left.
+  {
+    io::ArchiveWriter a(file);
+    a.value("step", std::uint64_t{8});
+  }
+  CHECK_FALSE(std::filesystem::exists(dir / "checkpoint.bin.tmp"));
+  CHECK(slurp(file) == first);
+#ifdef __linux__
+  // The temporary on /dev/full: every write fails with ENOSPC, as on a full disk.
+  if (std::filesystem::exists("/dev/full")) {
+    std::filesystem::create_symlink("/dev/full", dir / "checkpoint.bin.tmp");
+    std::string what;
+    try {
+      io::ArchiveWriter a(file);
+      a.array("x", std::vector<double>(100000, 1.0));  // beyond the stream's buffer
+      a.commit();
+    } catch (const std::runtime_error& e) {
+      what = e.what();
+    }
+    CHECK(what == "writing " + file.string() + " failed (No space left on device); an earlier one is left as it was");
+    CHECK_FALSE(std::filesystem::is_symlink(dir / "checkpoint.bin.tmp"));
+    CHECK(slurp(file) == first);
+    io::ArchiveReader r(file);
+    CHECK(r.value<std::uint64_t>("step") == 7);
+  }
+#endif
 }
 
 TEST_CASE("VTU of particles is well-formed with matching counts and exact values") {

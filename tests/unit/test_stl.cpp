@@ -354,4 +354,17 @@ TEST_CASE("malformed STL files are refused naming the file and the line or trian
                          doctest::Contains("no triangles"), std::invalid_argument);
     CHECK_THROWS_AS(icedem::geometry::write_stl_binary(TriangleMesh{}, dir.file("w.stl")), std::invalid_argument);
   }
+#ifdef __linux__
+  SUBCASE("a write that fails names the file and the reason") {
+    // Found by tools/hostile-inputs.sh: the ship's hull.stl on a full disk said only "failed".
+    if (std::filesystem::exists("/dev/full")) {
+      TriangleMesh box;
+      box.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+      box.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+      CHECK_THROWS_WITH_AS(icedem::geometry::write_stl_ascii(box, "/dev/full"),
+                           "icedem::geometry::write_stl: writing '/dev/full' failed (No space left on device)",
+                           std::runtime_error);
+    }
+  }
+#endif
 }

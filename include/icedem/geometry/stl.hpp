@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -402,15 +403,25 @@ inline void check_writable(const TriangleMesh& mesh, const std::string& path, bo
   }
 }
 
+/// " (<strerror(errno)>)" when errno says why a write failed (No space left on device), else "".
+inline std::string write_reason() {
+  const int e = errno;
+  return e != 0 ? std::string(" (") + std::strerror(e) + ")" : std::string();
+}
+
 inline std::ofstream open_for_writing(const std::string& path) {
+  errno = 0;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("icedem::geometry::write_stl: cannot open '" + path + "' for writing");
+  if (!out)
+    throw std::runtime_error("icedem::geometry::write_stl: cannot open '" + path + "' for writing" + write_reason());
   return out;
 }
 
+/// Closes `out`, throwing if any write since open_for_writing failed (errno then says why: the
+/// writes are not checked one by one).
 inline void finish_writing(std::ofstream& out, const std::string& path) {
   out.close();
-  if (!out) throw std::runtime_error("icedem::geometry::write_stl: writing '" + path + "' failed");
+  if (!out) throw std::runtime_error("icedem::geometry::write_stl: writing '" + path + "' failed" + write_reason());
 }
 
 }  // namespace detail

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <type_traits>
 #include <vector>
 
@@ -47,6 +49,11 @@ inline std::uint64_t fnv1a64(const void* p, std::size_t n, std::uint64_t h = fnv
 }
 
 namespace detail {
+/// " (<strerror(errno)>)" when errno says why a write failed (No space left on device), else "".
+inline std::string archive_errno_reason() {
+  const int e = errno;
+  return e != 0 ? std::string(" (") + std::strerror(e) + ")" : std::string();
+}
 inline std::string archive_hex(std::uint64_t v) {
   char b[24];
   std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
@@ -55,15 +62,27 @@ inline std::string archive_hex(std::uint64_t v) {
 }  // namespace detail
 
 /// Writes an archive to `path` through `path.tmp`, renamed over `path` by commit(): a run
-/// killed while writing leaves the previous archive whole.
+/// killed while writing leaves the previous archive whole. A write that fails (a full disk)
+/// throws std::runtime_error naming the file and the reason, and removes the temporary.
 class ArchiveWriter {
  public:
   explicit ArchiveWriter(std::filesystem::path path) : path_(std::move(path)), tmp_(path_.string() + ".tmp") {
     if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
+    errno = 0;
     out_.open(tmp_, std::ios::binary | std::ios::trunc);
-    if (!out_) throw std::runtime_error("cannot open " + tmp_.string() + " for writing");
+    if (!out_)
+      throw std::runtime_error("cannot open " + tmp_.string() + " for writing" + detail::archive_errno_reason());
     raw(archive_magic, sizeof archive_magic);
     raw(&archive_version, sizeof archive_version);
+  }
+  ArchiveWriter(const ArchiveWriter&) = delete;
+  ArchiveWriter& operator=(const ArchiveWriter&) = delete;
+  /// An archive never committed (a failed write, an exception while writing) leaves no temporary.
+  ~ArchiveWriter() {
+    if (committed_) return;
+    out_.close();
+    std::error_code ignored;
+    std::filesystem::remove(tmp_, ignored);
   }
 
   template <class U>
@@ -92,20 +111,28 @@ class ArchiveWriter {
     const std::uint64_t sum = sum_;
     raw(archive_trailer_tag, sizeof archive_trailer_tag);
     raw(&sum, sizeof sum);
+    errno = 0;
     out_.close();
-    if (!out_) throw std::runtime_error("writing " + tmp_.string() + " failed (disk full?)");
+    if (!out_) fail();
     std::filesystem::rename(tmp_, path_);
+    committed_ = true;
   }
 
  private:
   void raw(const void* p, std::size_t n) {
+    errno = 0;
     out_.write(static_cast<const char*>(p), static_cast<std::streamsize>(n));
-    if (!out_) throw std::runtime_error("writing " + tmp_.string() + " failed (disk full?)");
+    if (!out_) fail();
     sum_ = fnv1a64(p, n, sum_);
+  }
+  [[noreturn]] void fail() const {
+    throw std::runtime_error("writing " + path_.string() + " failed" + detail::archive_errno_reason() +
+                             "; an earlier one is left as it was");
   }
   std::filesystem::path path_, tmp_;
   std::ofstream out_;
   std::uint64_t sum_ = fnv1a64_basis;
+  bool committed_ = false;
 };
 
 /// Reads an archive record by record, in the order it was written. Opening it checks the magic,
