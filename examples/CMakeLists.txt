@@ -19,6 +19,23 @@ if(ICEDEM_BUILD_TESTS)
   # with the uncut run's records, byte for byte.
   add_test(NAME soak_kill_resume COMMAND ${PROJECT_SOURCE_DIR}/tools/soak.sh $<TARGET_FILE:level_ice_cone> 2
                                          ${CMAKE_CURRENT_BINARY_DIR}/soak)
+  # Hostile inputs (tools/hostile-inputs.sh): nine of its cases, one or two a class, each refused
+  # clearly, in a few seconds (the whole sweep and its tables: docs/reliability/hostile-inputs.md).
+  set(hostile_smoke_cases
+      "blow-up:dt = 3 x critical"
+      "stale:resume with another drift_speed"
+      "contents:one bit flipped in the positions"
+      "validation:structure_friction=0\\.6 .*"
+      "validation:--config a folder"
+      "validation:hull\\.stl a named pipe"
+      "output:output_dir inside a regular file"
+      "parameters:cone:thickness=nan"
+      "parameters:ship:hull\\.draft=below")
+  list(JOIN hostile_smoke_cases "|" hostile_smoke_re)
+  add_test(NAME hostile_inputs_smoke COMMAND ${PROJECT_SOURCE_DIR}/tools/hostile-inputs.sh ${PROJECT_BINARY_DIR}
+                                             ${CMAKE_CURRENT_BINARY_DIR}/hostile)
+  set_tests_properties(hostile_inputs_smoke PROPERTIES ENVIRONMENT
+                       "OMP_WAIT_POLICY=passive;ICEDEM_HOSTILE_SOAK=0;ICEDEM_HOSTILE_ONLY=^(${hostile_smoke_re})$")
   add_test(NAME example_level_ice_cone_refuses_bad_input COMMAND level_ice_cone thickness=-1)
   set_tests_properties(example_level_ice_cone_refuses_bad_input PROPERTIES WILL_FAIL TRUE)
 endif()
