@@ -245,6 +245,14 @@ TEST_CASE("a failed write is an error naming the file: full disk, a folder that 
     full << "summary";
     full.flush();
     CHECK_FALSE(full.good());  // the stream state the writers check after flush
+    // A whole file larger than the stream's buffer fails inside its body, before the flush: the
+    // reason is named all the same (found by tools/hostile-inputs.sh: a VTK frame on a full
+    // disk said only "failed").
+    std::filesystem::create_symlink("/dev/full", dir / "frame.vtu.tmp");
+    CHECK_THROWS_WITH_AS(io::write_text_file(dir / "frame.vtu", std::string(1 << 20, 'x')),
+                         doctest::Contains("frame.vtu failed (No space left on device)"), std::runtime_error);
+    CHECK_FALSE(std::filesystem::is_symlink(dir / "frame.vtu.tmp"));
+    CHECK_FALSE(std::filesystem::exists(dir / "frame.vtu"));
   }
 #endif
 

@@ -51,6 +51,7 @@ inline void write_file_atomically(const std::filesystem::path& path, const std::
     errno = 0;
     std::ofstream out(tmp, std::ios::out | std::ios::trunc | std::ios::binary);
     if (!out) fail("cannot open " + tmp.string() + " for writing" + detail::errno_reason());
+    errno = 0;
     try {
       body(out);
     } catch (...) {
@@ -58,6 +59,8 @@ inline void write_file_atomically(const std::filesystem::path& path, const std::
       fs::remove(tmp, ec);
       throw;
     }
+    // A write of the body that filled the buffer reached the disk already: errno says why it failed.
+    if (!out) fail("writing " + path.string() + " failed" + detail::errno_reason() + "; it was left as it was");
     errno = 0;
     out.flush();
     if (!out) fail("writing " + path.string() + " failed" + detail::errno_reason() + "; it was left as it was");
