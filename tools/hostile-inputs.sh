@@ -271,7 +271,8 @@ c validation "radius=1e-4" 20 refuse "radius|memory" '$CONE radius=1e-4 output_d
 c validation "sheet_width=1e300" 20 refuse "sheet_width|memory" '$CONE sheet_width=1e300 sheet_length=1e300 output_dir=$W/run'
 c validation "sheet narrower than the cone" 20 refuse "sheet_width" '$CONE sheet_width=0.3 output_dir=$W/run'
 c validation "neck_diameter above diameter" 20 refuse "neck_diameter" '$CONE neck_diameter=0.6 output_dir=$W/run'
-c validation "t_end too short to reach the cone" 20 refuse "t_end|gap" '$CONE t_end=0.01 output_dir=$W/run'
+c validation "t_end too short to reach the cone" 20 refuse "does not reach the structure" \
+  '$CONE t_end=0.01 frame_every=0 output_dir=$W/run'
 c validation "gap=1e6" 20 refuse "gap" '$CONE gap=1e6 output_dir=$W/run'
 c validation "sheet_length below 8 radii" 20 refuse "sheet_length" '$CONE sheet_length=0.1 output_dir=$W/run'
 c validation "feed_length too short" 20 refuse "feed_length" '$CONE feed_length=0.1 output_dir=$W/run'
@@ -364,7 +365,7 @@ c output "disk full late in the run (records)" 30 refuse "\.csv.*File too large"
   'trap "" XFSZ; ulimit -f 16; $CONE $CONE_S t_end=0.2 output_dir=$W/run'
 c output "disk full at a checkpoint" 30 refuse "checkpoint\.bin.*(File too large|disk full)" \
   'trap "" XFSZ; ulimit -f 40; $CONE $CONE_S t_end=0.2 checkpoint_every=0.02 output_dir=$W/run'
-c output "disk full writing VTK frames" 30 refuse "vtk|\.vtu|\.vtp|\.pvd" \
+c output "disk full writing VTK frames" 30 refuse "(\.vtu|\.vtp|\.pvd) failed \(File too large\)" \
   'trap "" XFSZ; ulimit -f 30; $CONE $CONE_S t_end=0.2 frame_every=0.01 output_dir=$W/run'
 c output "disk full, ship records" 30 refuse "\.csv.*File too large" \
   'trap "" XFSZ; ulimit -f 6; $SHIP $SHIP_S output_dir=$W/run'
