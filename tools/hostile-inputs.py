@@ -307,7 +307,8 @@ OUTCOMES = ["refused clearly", "refused, message not naming it", "crashed", "sil
 
 
 def summary(cases_tsv):
-    """Markdown: one table per class (tried and each outcome), then the cases not refused clearly."""
+    """Markdown: the counts of each class in one table, then a table per class (its outcomes and
+    how they were judged), each followed by its cases that were not plainly refused."""
     with open(cases_tsv) as f:
         rows = [line.rstrip("\n").split("\t") for line in f][1:]
     classes = []
@@ -323,17 +324,26 @@ def summary(cases_tsv):
         total = [a + b for a, b in zip(total, counts)]
         print("| " + c + " | " + " | ".join(str(n) for n in counts) + " |")
     print("| **all** | " + " | ".join("**%d**" % n for n in total) + " |")
-    others = [r for r in rows if r[2] != OUTCOMES[0]]
-    print()
-    if others:
-        print("Cases not refused clearly:\n")
-        print("| class | case | outcome | exit | s | message |")
-        print("| --- | --- | --- | ---: | ---: | --- |")
-        for r in others:
-            print("| " + " | ".join(x.replace("|", "\\|") for x in r[:6]) + " |")
-    else:
-        print("Every case was refused clearly (or, where the input is a run to continue or to warn about, "
-              "handled with a message naming the problem and correct records).")
+    for c in classes:
+        mine = [r for r in rows if r[0] == c]
+        print("\n## " + c + "\n")
+        print("| outcome | cases | judged by |")
+        print("| --- | ---: | --- |")
+        for o in OUTCOMES:
+            of = [r for r in mine if r[2] == o]
+            # How each was judged, its exit code left out ("handled and said so (exit 1)").
+            hows = {}
+            for r in of:
+                h = re.sub(r" \(exit \d+\)$", "", r[6])
+                hows[h] = hows.get(h, 0) + 1
+            print("| %s | %d | %s |" % (o, len(of), "; ".join("%s: %d" % (h, n) for h, n in hows.items()) or "-"))
+        special = [r for r in mine if not (r[2] == OUTCOMES[0] and r[6] == "refused")]
+        if special:
+            print("\n| case | outcome | judged by | exit | s | first line of its output |")
+            print("| --- | --- | --- | ---: | ---: | --- |")
+            for r in special:
+                cells = [r[1], r[2], r[6], r[3], r[4], r[5].strip()]
+                print("| " + " | ".join(x.replace("|", "\\|") for x in cells) + " |")
 
 
 def main():

@@ -437,10 +437,12 @@ while IFS=$'\t' read -r cls label limit expect pattern cmd <&3; do
   named=0 in_error=0
   grep -aqE -- "$pattern" "$W/log" && named=1
   grep -a "error:" "$W/log" | grep -aqE -- "$pattern" && in_error=1
-  if grep -aqE -- "$crash_re" "$W/log" || { [ $ran_on = 0 ] && [ $rc -gt 2 ]; }; then
-    outcome="crashed" how="signal or exit $rc"
+  if grep -aqE -- "$crash_re" "$W/log"; then
+    outcome="crashed" how="a sanitizer or terminate message"
+  elif [ $ran_on = 0 ] && [ $rc -gt 2 ]; then
+    outcome="crashed" how="$([ $rc -gt 128 ] && echo "signal $((rc - 128))" || echo "exit $rc")"
   elif [ $ran_on = 1 ]; then
-    if [ $named = 1 ]; then outcome="refused clearly" how="warned, ran on past ${limit} s"
+    if [ $named = 1 ]; then outcome="refused clearly" how="warned and ran on past ${limit} s"
     else outcome="silently accepted" how="ran on past ${limit} s without a word"; fi
   elif [ -n "$wrong" ]; then
     outcome="silently accepted" how="$wrong"
@@ -450,7 +452,7 @@ while IFS=$'\t' read -r cls label limit expect pattern cmd <&3; do
   elif [ $rc = 2 ]; then
     outcome="refused, message not naming it" how="exit 2 without /$pattern/ in its error"
   elif [ "$expect" = any ] && [ $named = 1 ]; then
-    outcome="refused clearly" how="handled, saying so (exit $rc)"
+    outcome="refused clearly" how="handled and said so (exit $rc)"
   else
     outcome="silently accepted" how="exit $rc without /$pattern/"
   fi
