@@ -4,12 +4,14 @@
 #   sweep PROGRAM HELP_FILE BASE_ARGS   the systematic cases of one program, from its --help table
 #   ckpt IN OUT [--raw] EDIT...         a corrupted copy of a checkpoint (io/archive.hpp's layout)
 #   stl DIR KIND...                     hostile STL files, DIR/KIND.stl
+#   noise N SEED OUT                    N bytes that look random, the same for the same SEED
 #   records DIR                         what is wrong with a run's records (NaN, blow-up, a hole), or nothing
 #   summary CASES_TSV                   the markdown tables, one per class, of the cases' outcomes
 # Python rather than shell: the sweep reads a table, the checkpoint edits are binary, and the
 # summary counts; the shell script stays the list of cases and their classification.
 import math
 import os
+import random
 import re
 import struct
 import sys
@@ -212,6 +214,11 @@ def ascii_stl(tris, name="hull"):
     return "\n".join(out) + "\n"
 
 
+def noise(n, seed):
+    """n bytes that look random and are the same in every run (a sweep must be repeatable)."""
+    return random.Random(seed).randbytes(n)
+
+
 def stl(kind, dst):
     """A hull-sized box (1 m x 0.2 m x 0.3 m, keel at -0.1 m) spoiled as `kind` says."""
     hull = box((-0.5, -0.1, -0.1), (0.5, 0.1, 0.2))
@@ -240,7 +247,7 @@ def stl(kind, dst):
     elif kind == "binary-count":  # a binary header that promises a billion triangles
         data = b"\0" * 80 + struct.pack("<I", 1000000000) + b"\0" * 50
     elif kind == "binary-random":
-        data = os.urandom(84 + 50 * 7)
+        data = noise(84 + 50 * 7, 3)
     elif kind == "binary-good":
         data = b"\0" * 80 + struct.pack("<I", len(hull))
         for t in hull:
@@ -352,6 +359,9 @@ def main():
         sweep(*args)
     elif cmd == "ckpt":
         ckpt(args)
+    elif cmd == "noise":
+        with open(args[2], "wb") as f:
+            f.write(noise(int(args[0]), int(args[1])))
     elif cmd == "stl":
         for kind in args[1:]:
             stl(kind, os.path.join(args[0], kind + ".stl"))

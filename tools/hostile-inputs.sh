@@ -191,7 +191,7 @@ c contents "a link to /dev/urandom" 20 refuse "checkpoint\.bin" \
 c contents "a dangling link" 20 refuse "checkpoint\.bin" \
   'from_base cone && ln -sf $W/nowhere $W/run/checkpoint.bin && resume_cone'
 c contents "random bytes" 30 refuse "checkpoint\.bin" \
-  'from_base cone && head -c 211389 /dev/urandom > $W/run/checkpoint.bin && resume_cone'
+  'from_base cone && python3 $PY noise 211389 1 $W/run/checkpoint.bin && resume_cone'
 c contents "another magic (resealed)" 30 refuse "checkpoint\.bin is not an icedem archive" 'ckpt set:@:0:\<B:0x41 && resume_cone'
 c contents "another format version" 30 refuse "checkpoint\.bin: archive version 3" 'ckpt set:@:16:\<I:3 && resume_cone'
 c contents "step + 1 (resealed)" 30 refuse "checkpoint\.bin is damaged: its time .* is not its step" 'ckpt set:step:0:\<Q:old+1 && resume_cone'
@@ -306,7 +306,7 @@ c validation "--config a FIFO" 10 refuse "config file .*fifo" '$CONE --config=$F
 c validation "--config missing" 10 refuse "config file .*missing\.cfg" '$CONE --config=$W/missing.cfg output_dir=$W/run'
 c validation "--config empty name" 10 refuse "--config needs a file name" '$CONE --config= output_dir=$W/run'
 c validation "--config without its file" 10 refuse "--config needs a file name" '$CONE --config'
-c validation "--config random bytes" 10 refuse "bad\.cfg" 'head -c 4096 /dev/urandom > $W/bad.cfg; $CONE --config=$W/bad.cfg'
+c validation "--config random bytes" 10 refuse "bad\.cfg" 'python3 $PY noise 4096 2 $W/bad.cfg; $CONE --config=$W/bad.cfg'
 c validation "--config a line without =" 10 refuse "bad\.cfg:2" 'printf "thickness = 0.1\njust text\n" > $W/bad.cfg; $CONE --config=$W/bad.cfg'
 c validation "--config a key set twice" 10 refuse "bad\.cfg:2.*thickness" 'printf "thickness = 0.1\nthickness = 0.2\n" > $W/bad.cfg; $CONE --config=$W/bad.cfg'
 c validation "--config unterminated quote" 10 refuse "bad\.cfg:1" "printf 'output_dir = \"out\n' > \$W/bad.cfg; \$CONE --config=\$W/bad.cfg"
@@ -363,7 +363,7 @@ c output "ship hull.stl output on /dev/full" 30 refuse "hull\.stl.*No space left
 # every write past it fail with EFBIG, as a full disk fails with ENOSPC.
 c output "disk full late in the run (records)" 30 refuse "\.csv.*File too large" \
   'trap "" XFSZ; ulimit -f 16; $CONE $CONE_S t_end=0.2 output_dir=$W/run'
-c output "disk full at a checkpoint" 30 refuse "checkpoint\.bin.*(File too large|disk full)" \
+c output "disk full at a checkpoint" 30 refuse "checkpoint\.bin.*File too large" \
   'trap "" XFSZ; ulimit -f 40; $CONE $CONE_S t_end=0.2 checkpoint_every=0.02 output_dir=$W/run'
 c output "disk full writing VTK frames" 30 refuse "(\.vtu|\.vtp|\.pvd) failed \(File too large\)" \
   'trap "" XFSZ; ulimit -f 30; $CONE $CONE_S t_end=0.2 frame_every=0.01 output_dir=$W/run'
@@ -489,7 +489,7 @@ dirty=$(git -C "$here" status --porcelain --untracked-files=no 2> /dev/null | he
   echo "# Hostile inputs"
   echo
   echo "\`tools/hostile-inputs.sh\` on $(date -u +%Y-%m-%d), commit $commit${dirty:+ (with uncommitted changes)}," \
-    "$(nproc) cores: $(($(wc -l < "$cases") - 1)) cases in ${wall} s."
+    "programs of $build, $(nproc) cores: $(($(wc -l < "$cases") - 1)) cases in ${wall} s."
   [ -n "$soak_line" ] && echo "Kill soak (tools/soak.sh, 2 trials): $soak_line"
   echo
   python3 "$py" summary "$cases"
