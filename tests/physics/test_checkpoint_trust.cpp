@@ -234,6 +234,43 @@ TEST_CASE("checkpoint trust: a NaN position or velocity, or a healed bond, is re
     const auto m = refusal(bad, "icedem_trust_heal.bin");
     CHECK_MESSAGE(m.find("bond " + std::to_string(b) + " is broken without a break step") != std::string::npos, m);
   }
+  {
+    // Found by tools/hostile-inputs.sh: a position of 1e300 m was restored; the run went on
+    // with the element's bonds torn and said nothing.
+    auto bad = good;
+    put<double>(bad, record_data(good, "x") + 4 * 24, 1e300);  // element 4, x
+    reseal(bad);
+    const auto m = refusal(bad, "icedem_trust_far.bin");
+    CHECK_MESSAGE(m.find("is damaged: the position of element 4 (1.0000000000000001e+300, ") != std::string::npos, m);
+    CHECK_MESSAGE(m.find(") m lies beyond the 10000000 m a model can reach") != std::string::npos, m);
+  }
+  // Found by tools/hostile-inputs.sh: a NaN in a bond's state was restored, and the run guard
+  // then blamed the time step; a NaN in a contact history was restored unseen.
+  {
+    auto bad = good;
+    put<double>(bad, record_data(good, "bond_state") + 5 * sizeof(Config::bond::State),
+                std::numeric_limits<double>::quiet_NaN());  // bond 5's rest length
+    reseal(bad);
+    const auto m = refusal(bad, "icedem_trust_bond_state.bin");
+    CHECK_MESSAGE(m.find("is damaged: the state of bond 5 is not finite") != std::string::npos, m);
+  }
+  {
+    auto bad = good;
+    put<double>(bad, record_data(good, "bond_history") + 8, std::numeric_limits<double>::infinity());
+    reseal(bad);
+    const auto m = refusal(bad, "icedem_trust_bond_history.bin");
+    CHECK_MESSAGE(m.find("is damaged: the contact history of bond 0 is not finite") != std::string::npos, m);
+  }
+  {
+    auto bad = good;
+    const std::size_t at = record_data(good, "wall_history");
+    REQUIRE(get<std::uint64_t>(good, at - 8) > 0);  // the count before the data: wall contacts there are
+    put<double>(bad, at, std::numeric_limits<double>::quiet_NaN());
+    reseal(bad);
+    const auto m = refusal(bad, "icedem_trust_wall_history.bin");
+    CHECK_MESSAGE(m.find("is damaged: the contact history of wall contact slot 0 is not finite") != std::string::npos,
+                  m);
+  }
 }
 
 TEST_CASE("checkpoint trust: a resume with another drift_speed or ramp_time is refused, params.cfg edited or not") {
@@ -260,8 +297,10 @@ TEST_CASE("checkpoint trust: a resume with another drift_speed or ramp_time is r
     auto q = p;
     q.drift_speed = 0.6;
     auto sim = Cone::build<Config>(q);
-    // params.cfg as the run wrote it: its check names the key.
+    // params.cfg as the run wrote it: its check names the key and the file.
     CHECK_THROWS_WITH_AS(Cone::run(sim, q, log), doctest::Contains("drift_speed (0.5 -> 0.6)"), io::ParameterError);
+    const std::string its_cfg = "(its " + cfg.string() + ")";
+    CHECK_THROWS_WITH_AS(Cone::run(sim, q, log), doctest::Contains(its_cfg.c_str()), io::ParameterError);
     // params.cfg edited to match: the checkpoint's own copy of the parameters refuses.
     edit_cfg("\ndrift_speed = 0.5\n", "\ndrift_speed = 0.6\n");
     CHECK_THROWS_WITH_AS(Cone::run(sim, q, log),
@@ -276,6 +315,13 @@ TEST_CASE("checkpoint trust: a resume with another drift_speed or ramp_time is r
     edit_cfg("\nramp_time = 0.05\n", "\nramp_time = 0.04\n");
     auto sim = Cone::build<Config>(q);
     CHECK_THROWS_WITH_AS(Cone::run(sim, q, log), doctest::Contains("ramp_time (0.05 -> 0.04)"), io::ParameterError);
+  }
+  {
+    // params.cfg emptied: refused as empty, not as a run of every default (found by
+    // tools/hostile-inputs.sh: the message listed the keys the run had set, naming no file).
+    std::ofstream(cfg, std::ios::trunc).flush();
+    auto sim = Cone::build<Config>(p);
+    CHECK_THROWS_WITH_AS(Cone::run(sim, p, log), doctest::Contains("params.cfg is empty"), io::ParameterError);
   }
   {
     // A checkpoint of the library call (no parameters stored) is no checkpoint of this program.
