@@ -91,11 +91,11 @@ c blow-up "ice_restitution=1e-4, soak sheet" 60 any "run guard|damping ratio [0-
   '$CONE $CONE_K ice_restitution=1e-4 t_end=0.1 output_dir=$W/run'
 c blow-up "ship ice_restitution=1e-4" 60 any "run guard|damping ratio [0-9.]+ from its restitution" \
   '$SHIP $SHIP_S ice_restitution=1e-4 output_dir=$W/run'
-c blow-up "drag_coefficient=1e308" 30 any "run guard.*non-finite|drag_coefficient" \
+c blow-up "drag_coefficient=1e308" 30 refuse "drag_coefficient.*out of range" \
   '$CONE $CONE_S drag_coefficient=1e308 t_end=0.2 output_dir=$W/run'
-c blow-up "ship drag_coefficient=1e308" 30 any "run guard.*non-finite|drag_coefficient" \
+c blow-up "ship drag_coefficient=1e308" 30 refuse "drag_coefficient.*out of range" \
   '$SHIP $SHIP_S drag_coefficient=1e308 t_end=0.3 output_dir=$W/run'
-c blow-up "broken ice drag_coefficient=1e308" 30 any "run guard.*non-finite|drag_coefficient" \
+c blow-up "broken ice drag_coefficient=1e308" 30 refuse "drag_coefficient.*out of range" \
   '$BCONE $BCONE_S drag_coefficient=1e308 output_dir=$W/run'
 c blow-up "sponge_rate=1e300" 30 any "run guard|sponge.rate" \
   '$CONE $CONE_S sponge_width=0.05 sponge_rate=1e300 t_end=0.2 output_dir=$W/run'

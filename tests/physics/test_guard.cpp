@@ -122,5 +122,7 @@ TEST_CASE("guard: an element leaving the domain, and an overlap beyond the limit
     std::vector<double> z;
     const std::string m = guarded(sim, 0.5, limits, z);
     CHECK(m.find("elements 0 and 1 overlap by") != std::string::npos);
+    // and says where: the fixed sphere at the origin, the pushed one on the z axis above it
+    CHECK(m.find("centres at (0, 0, 0) and (0, 0, ") != std::string::npos);
   }
 }

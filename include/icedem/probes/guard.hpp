@@ -141,6 +141,9 @@ struct Guard {
       m << "elements " << h.overlap_i << " and " << h.overlap_j << " overlap by " << h.max_overlap
         << (Sim::Shape::oriented ? " of the smaller dilation radius" : " of the smaller radius") << " (allowed "
         << limits.max_overlap << ")";
+      const auto xi = sim.position(h.overlap_i), xj = sim.position(h.overlap_j);
+      m << ", centres at (" << double(xi.x) << ", " << double(xi.y) << ", " << double(xi.z) << ") and (" << double(xj.x)
+        << ", " << double(xj.y) << ", " << double(xj.z) << ") m";
       trip(m.str(), step_cause);
     }
     for (int k = 0; k < 3; ++k) {

@@ -22,6 +22,7 @@
 #include "icedem/geometry/convex_core.hpp"
 #include "icedem/geometry/core_table.hpp"
 #include "icedem/geometry/floe_field.hpp"
+#include "icedem/geometry/mesh_tools.hpp"
 #include "icedem/io/check.hpp"
 #include "icedem/io/csv.hpp"
 #include "icedem/io/params.hpp"
@@ -83,7 +84,10 @@ struct IceParams {
   void describe_water(V& v) {
     v("ice_density", ice_density, "kg/m^3", io::above(0.0), "ice density");
     v("water_density", water_density, "kg/m^3", io::above(0.0), "water density");
-    v("drag_coefficient", drag_coefficient, "-", io::at_least(0.0), "pressure drag coefficient of the faces");
+    // Bluff bodies carry 0.5-2 (Hoerner 1965, Fluid-Dynamic Drag, ch. 3: a plate across the flow
+    // 1.17, a 2D one 1.98): 10 refuses a typo before a run blows up on it, no physical value.
+    v("drag_coefficient", drag_coefficient, "-", io::at_least(0.0).upto(10.0),
+      "pressure drag coefficient of the faces");
     v("skin_friction", skin_friction, "-", io::at_least(0.0).below(1.0), "skin friction coefficient of the faces");
   }
   /// The contact law's keys.
@@ -249,15 +253,11 @@ void check_field_memory(const IceParams& p, double length, double width, const g
   const double area = p.floe_size * p.floe_size;
   const double n = std::round(length * width / area);
   // The floes near the structure: those over its plan (x, y) box widened by a floe on every side.
-  math::Vec3<double> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0};
-  math::Vec3<double> hi = -lo;
-  for (const auto& v : structure.vertices) {
-    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), 0};
-    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), 0};
+  double near = 0;
+  if (!structure.vertices.empty()) {
+    const auto box = geometry::bounding_box(structure);
+    near = std::min(n, (box.hi.x - box.lo.x + 2 * p.floe_size) * (box.hi.y - box.lo.y + 2 * p.floe_size) / area);
   }
-  const double near = structure.vertices.empty()
-                          ? 0.0
-                          : std::min(n, (hi.x - lo.x + 2 * p.floe_size) * (hi.y - lo.y + 2 * p.floe_size) / area);
   const ModelCounts counts{.elements = n,
                            .pairs = pairs_per_floe * n,
                            .wall_triangles = double(structure.triangles.size()),

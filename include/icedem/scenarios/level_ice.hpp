@@ -114,7 +114,10 @@ struct WaterParams {
   template <class V>
   void describe(V& v) {
     v("water_density", water_density, "kg/m^3", io::above(0.0), "water density");
-    v("drag_coefficient", drag_coefficient, "-", io::at_least(0.0), "form drag coefficient on exposed edges");
+    // Bluff bodies carry 0.5-2 (Hoerner 1965, Fluid-Dynamic Drag, ch. 3: a plate across the flow
+    // 1.17, a 2D one 1.98): 10 refuses a typo before a run blows up on it, no physical value.
+    v("drag_coefficient", drag_coefficient, "-", io::at_least(0.0).upto(10.0),
+      "form drag coefficient on exposed edges");
     v("skin_friction", skin_friction, "-", io::at_least(0.0).below(1.0),
       "skin friction coefficient on the wetted bottom");
     v("added_mass", added_mass, "-", io::at_least(0).upto(1), "1 = heave added mass rho_w L_a per unit area");
