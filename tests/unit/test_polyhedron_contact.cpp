@@ -15,6 +15,7 @@
 #include "icedem/geometry/core_table.hpp"
 #include "icedem/math/quat_ops.hpp"
 #include "icedem/shapes/polyhedron_contact.hpp"
+#include "icedem/shapes/polyhedron_wall.hpp"
 
 namespace {
 
@@ -687,4 +688,103 @@ TEST_CASE("polyhedron: early rejection finds level prism floes side by side apar
       CHECK_FALSE(full.status.intersecting);
     }
   }
+}
+
+TEST_CASE("polyhedron: the wall's early rejection never rejects a touching triangle") {
+  // polyhedron_triangle_apart (in front of polyhedron_triangle_contacts, DilatedPolyhedron::wall_contacts) on random
+  // cores against triangles: a triangle it rejects must be one the full scan finds apart, nothing emitted or
+  // dropped. Three kinds, 4000 of each: random triangles (vertices within 2 m of the core); a large triangle
+  // (inradius 5 m) in a plane at a set distance from the core's lowest vertex along a random normal, so the core's
+  // distance from it is that distance exactly: r (1 - tiny), which the scan must find touching and the rejection
+  // keep, and r (1 + tiny), tiny >= 1e-5 (above the margin, 1e-9 of a coordinate scale of about 15 m), which the
+  // plane proves apart; and triangles beside the core (the large one's plane turned to cut through the core, moved
+  // off along a core face's normal).
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int rejected = 0, random_rejected = 0, near_in = 0, near_in_kept = 0, near_in_touching = 0, near_out = 0,
+      near_out_rejected = 0, beside = 0, beside_rejected = 0;
+  auto lone = sh::LoneTriangle{};
+  for (int n = 0; n < 12000; ++n) {
+    const Body a(random_core(rng));
+    const double r = 0.01 + 0.2 * u(rng);
+    const Pose pa{{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5}, random_rotation(rng)};
+    const int kind = n % 3;
+    V3 t[3];
+    bool inside = false, outside = false;
+    if (kind == 0) {
+      for (auto& v : t) v = pa.x + 2.0 * V3{2 * u(rng) - 1, 2 * u(rng) - 1, 2 * u(rng) - 1};
+    } else {
+      // The plane: normal nn, through a point at distance `target` below the core's lowest vertex along nn.
+      V3 nn = random_unit(rng);
+      double low = 1e300;
+      for (Index k = 0; k < a.view().n_vertices; ++k)
+        low = std::min(low, dot(nn, pa.x + icedem::math::rotate(pa.q, a.view().vertices[k])));
+      const double tiny = std::pow(10.0, -5.0 - 2.0 * static_cast<int>(u(rng) * 3));  // 1e-5, 1e-7, 1e-9
+      double target = 0;
+      if (kind == 1) {
+        inside = n % 2 == 0;
+        outside = !inside;
+        target = r * (inside ? 1 - tiny : 1 + tiny);
+        if (outside && tiny < 1e-5 * 0.99) outside = false;  // below the margin: the rejection may keep it
+      } else {
+        // A face of the core as the axis: the triangle's plane contains that face's normal, and the triangle lies
+        // wholly in front of the face, 0.5 r ... 3 r beyond its dilation.
+        const Index f = static_cast<Index>(u(rng) * a.view().n_faces) % a.view().n_faces;
+        const V3 fn = icedem::math::rotate(pa.q, a.view().face_normals[f]);
+        double top = -1e300;
+        for (Index k = 0; k < a.view().n_vertices; ++k)
+          top = std::max(top, dot(fn, pa.x + icedem::math::rotate(pa.q, a.view().vertices[k])));
+        // In a plane holding fn: two vertices on a line 1.5 r ... 4 r in front of the face, the third beyond.
+        const V3 e = normalized_or_zero(cross(fn, random_unit(rng)));
+        const V3 base = pa.x + fn * (top - dot(fn, pa.x) + (1.5 + 2.5 * u(rng)) * r);
+        t[0] = base - 10.0 * e;
+        t[1] = base + 10.0 * e;
+        t[2] = base + 10.0 * fn;
+        ++beside;
+      }
+      if (kind == 1) {
+        const V3 e1 = normalized_or_zero(cross(nn, std::abs(nn.x) < 0.9 ? V3{1, 0, 0} : V3{0, 1, 0}));
+        const V3 e2 = cross(nn, e1);
+        const V3 c = nn * (low - target) + (pa.x - nn * dot(nn, pa.x));
+        // An equilateral triangle about c, inradius 5 m (circumradius 10 m).
+        for (int k = 0; k < 3; ++k) {
+          const double ang = 2 * icedem::math::pi<double> * k / 3;
+          t[k] = c + 10.0 * (std::cos(ang) * e1 + std::sin(ang) * e2);
+        }
+      }
+    }
+    const bool apart = sh::polyhedron_triangle_apart(a.view(), pa, r, a.size + r, t[0], t[1], t[2]);
+    int emitted = 0;
+    const auto full = sh::polyhedron_triangle_contacts<12>(
+        a.view(), pa, r, 1.0, t[0], t[1], t[2], lone,
+        [&](unsigned, const icedem::contact::ContactGeometry<double>&, const V3&) { ++emitted; });
+    CHECK(emitted == full.emitted);
+    if (apart) {
+      ++rejected;
+      if (kind == 0) ++random_rejected;
+      CHECK(full.emitted == 0);
+      CHECK(full.dropped == 0);
+      CHECK_FALSE(full.intersecting);
+      CHECK(full.max_overlap == 0.0);
+    }
+    if (inside) {
+      ++near_in;
+      if (!apart) ++near_in_kept;
+      if (full.emitted > 0) ++near_in_touching;
+    }
+    if (outside) {
+      ++near_out;
+      if (apart) ++near_out_rejected;
+    }
+    if (kind == 2 && apart) ++beside_rejected;
+  }
+  MESSAGE(rejected << " of 12000 rejected (" << random_rejected << " of 4000 random); " << near_in_kept << " of "
+                   << near_in << " just inside kept, " << near_in_touching << " touching; " << near_out_rejected
+                   << " of " << near_out << " just outside rejected; " << beside_rejected << " of " << beside
+                   << " beside a face rejected");
+  CHECK(near_in_kept == near_in);
+  CHECK(near_in_touching == near_in);
+  CHECK(near_out_rejected == near_out);
+  CHECK(beside_rejected == beside);
+  CHECK(random_rejected > 0);
 }

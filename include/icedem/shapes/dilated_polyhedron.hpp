@@ -291,8 +291,11 @@ struct DilatedPolyhedron {
     // of a floe's candidate rows, within it + the skin.
     const math::Vec3<T> c = closest_point_on_triangle(b.x, ta, tb, tc).point;
     if (!(math::norm2(c - b.x) < t.reach[b.geometry.core] * t.reach[b.geometry.core])) return PairStatus<T>{};
-    const PolyhedronWallStatus<T> s =
-        polyhedron_triangle_contacts<K>(t.core(b.geometry.core), Pose<T>{b.x, b.q}, r, b.mass, ta, tb, tc, mesh, emit);
+    // Then the separating axes of polyhedron_triangle_apart, which find the status the full scan would.
+    const CoreView<T> core = t.core(b.geometry.core);
+    const Pose<T> pose{b.x, b.q};
+    if (polyhedron_triangle_apart(core, pose, r, t.reach[b.geometry.core], ta, tb, tc)) return PairStatus<T>{};
+    const PolyhedronWallStatus<T> s = polyhedron_triangle_contacts<K>(core, pose, r, b.mass, ta, tb, tc, mesh, emit);
     PairStatus<T> out;
     out.depth = s.max_overlap / r;
     out.dropped = static_cast<std::uint32_t>(s.dropped);

@@ -61,6 +61,42 @@ struct LoneTriangle {
   }
 };
 
+/// Whether core a (placed by pa, dilated by r, m; reach, m: its table reach, farthest core vertex + r) surely does
+/// not touch the wall triangle (tri_a, tri_b, tri_c) (world, m): their distance is above r by more than the
+/// round-off of either side (polyhedron_apart_tol of the coordinate scale S = |x_a|_1 + reach + |tri_a|_1), so
+/// that polyhedron_triangle_contacts would emit nothing, drop nothing and find them apart, and may be skipped (as
+/// polyhedra_apart for two cores: every candidate distance there is that of a point of the core from one of the
+/// triangle, so at least their distance less round-off). False says nothing. Two kinds of separating axis, each a
+/// lower bound on the distance: the triangle's normal (its plane: a floe beside a hull's bottom or deck), then
+/// each face normal of the core (a hull triangle whose plane cuts through the floe's footprint but which lies
+/// beside it), O(V) and O(F (V + 3)).
+template <class T>
+ICEDEM_HD bool polyhedron_triangle_apart(const CoreView<T>& a, const Pose<T>& pa, T r, T reach,
+                                         const math::Vec3<T>& tri_a, const math::Vec3<T>& tri_b,
+                                         const math::Vec3<T>& tri_c) {
+  using V = math::Vec3<T>;
+  const V cr = math::cross(tri_b - tri_a, tri_c - tri_a);
+  const T cr_norm = math::norm(cr);
+  if (!(cr_norm > T(0))) return false;  // degenerate: the full routine says so
+  auto l1 = [](const V& v) { return std::abs(v.x) + std::abs(v.y) + std::abs(v.z); };
+  const T scale = l1(pa.x) + reach + l1(tri_a);
+  const T need = r + polyhedron_apart_tol<T> * scale;
+  // The triangle's plane: the core's vertices all more than `need` on one side.
+  const V n = cr / cr_norm;
+  const V nb = math::rotate_inverse(pa.q, n);
+  const T s = math::dot(n, pa.x - tri_a);
+  if (s - detail::core_support(a, -nb) > need || -s - detail::core_support(a, nb) > need) return true;
+  // Each core face's outward normal: the triangle's three vertices all more than `need` in front of the core.
+  for (Index f = 0; f < a.n_faces; ++f) {
+    const V u = math::rotate(pa.q, a.face_normals[f]);
+    const T top = math::dot(u, pa.x) + detail::core_support(a, a.face_normals[f]);
+    const T da = math::dot(u, tri_a), db = math::dot(u, tri_b), dc = math::dot(u, tri_c);
+    const T lo = da < db ? (da < dc ? da : dc) : (db < dc ? db : dc);
+    if (lo - top > need) return true;
+  }
+  return false;
+}
+
 /// Contact points of the dilated core a (body frame placed by pa, dilation radius r, m; mass m, kg) with the wall
 /// triangle (tri_a, tri_b, tri_c) (world, m; radius 0) of the mesh `mesh` (WallMesh): the polyhedron-polyhedron
 /// narrow phase (polyhedron_contacts) with the triangle as a flat core (3 vertices, faces front and back, 3
