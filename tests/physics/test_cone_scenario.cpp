@@ -236,6 +236,39 @@ TEST_CASE("cone scenario: a run stopped by wall_limit and resumed writes the rec
                        io::ParameterError);
 }
 
+TEST_CASE("cone scenario: a fed sheet with a viscous rear resumes bit for bit") {
+  // The fed rear's state between steps (released elements, bonds formed at release, a loose
+  // piece's contact with the reservoir, whose looseness is found anew before each bond pass)
+  // lives in the checkpoint: a run cut at t = 0.06 s and resumed writes the uncut run's records.
+  auto whole_p = small("icedem_cone_fed_whole");
+  whole_p.feed_length = 0.3;
+  whole_p.drive = 2;
+  whole_p.sink_distance = 0.2;
+  std::filesystem::remove_all(whole_p.output_dir);
+  std::ostringstream log;
+  auto whole = Cone::build<Config>(whole_p);
+  const auto ref = Cone::run(whole, whole_p, log);
+  auto p = whole_p;
+  p.output_dir = (std::filesystem::temp_directory_path() / "icedem_cone_fed_parts").string();
+  std::filesystem::remove_all(p.output_dir);
+  p.t_end = 0.06;
+  p.checkpoint_every = 0.06;
+  {
+    auto sim = Cone::build<Config>(p);
+    Cone::run(sim, p, log);
+  }
+  p.t_end = whole_p.t_end;
+  p.checkpoint_every = 0;
+  p.resume = 1;
+  auto sim = Cone::build<Config>(p);
+  const auto s = Cone::run(sim, p, log);
+  const auto dir = std::filesystem::path(p.output_dir), ref_dir = std::filesystem::path(whole_p.output_dir);
+  CHECK(slurp(dir / "loads.csv") == slurp(ref_dir / "loads.csv"));
+  CHECK(slurp(dir / "breaks.csv") == slurp(ref_dir / "breaks.csv"));
+  CHECK(s.broken == ref.broken);
+  CHECK(sim.live_count() == whole.live_count());
+}
+
 TEST_CASE("Cone: a break at the rear boundary does not shorten the intact ice, one ahead of it does") {
   // The rear boundary is the feed line of a fed sheet (fixed in the world) and the front of the
   // driven rows otherwise (moving with the drift): break_frame, the break log's frame.

@@ -210,6 +210,60 @@ TEST_CASE("viscous boundary: a reservoir's bond waits, and forms where the freed
   CHECK(sim.force(2).x == 0.0);  // still dormant: its bond to sphere 1 waits
 }
 
+TEST_CASE("viscous boundary: the reservoir pushes a loose piece as ice on ice, and lets the intact rear be") {
+  // Sphere 0 moves at -u toward dormant sphere 1 (a waiting bond between them, a gap of 0.2 r).
+  // Loose (its only bond waits on the reservoir), it meets sphere 1 through the contact law: a
+  // sphere of mass m against a fixed one, elastic (restitution 1), comes back at u after a
+  // deepest overlap of (15 m u^2 / (16 E* sqrt(R*)))^(2/5), E* = E / (2 (1 - nu^2)), R* = r / 2
+  // (Hertz; Johnson 1985, Contact Mechanics, sec. 11.4): within 1e-3 and 2 % (the step). Bonded to
+  // a live sphere 2 moving with it, sphere 0 is intact rear ice and the reservoir leaves it alone:
+  // the pair closes in free flight (a rigid reservoir that touched the heaving, pitching rear
+  // face would clamp it, issue 10).
+  constexpr double u = 0.5;  // m/s
+  auto build = [&](bool with_rear) {
+    icedem::Settings<double> s;
+    s.gravity = {0, 0, 0};
+    s.bonds_form_at_release = true;
+    auto ice = icedem::contact::sea_ice();
+    ice.restitution = 1.0;
+    Sim sim(s);
+    const auto mat = sim.add_material(ice);
+    sim.add_element({0, 0, 0}, r, mat, {-u, 0, 0});
+    sim.add_element({-a, 0, 0}, r, mat);
+    if (with_rear) sim.add_element({a, 0, 0}, r, mat, {-u, 0, 0});
+    sim.set_bond_params({.modulus = e_b,
+                         .stiffness_ratio = 2.5,
+                         .radius_multiplier = 1.0,
+                         .tensile_strength = 1e15,
+                         .shear_strength = 1e15});
+    sim.add_bond(0, 1);
+    if (with_rear) sim.add_bond(0, 2);
+    sim.make_dormant(1);
+    sim.initialize();
+    return sim;
+  };
+  const double t_end = 0.7 * r / u;  // closing 0.2 r of gap and 0.5 r more
+  auto gap01 = [](const Sim& sim) { return sim.position(0).x - sim.position(1).x; };
+
+  Sim loose = build(false);
+  const auto& ice = loose.materials()[0];
+  const double m = loose.mass(0), e_star = ice.youngs_modulus / (2 * (1 - ice.poisson_ratio * ice.poisson_ratio));
+  const double depth = std::pow(15 * m * u * u / (16 * e_star * std::sqrt(r / 2)), 0.4);
+  double gap_min = 1;
+  while (loose.time() < t_end) {
+    loose.step();
+    gap_min = std::min(gap_min, gap01(loose));
+  }
+  CHECK(loose.velocity(0).x == doctest::Approx(u).epsilon(1e-3));
+  CHECK(2 * r - gap_min == doctest::Approx(depth).epsilon(0.02));
+  CHECK(loose.position(1).x == -a);  // the reservoir, at rest, did not move
+
+  Sim rear = build(true);
+  while (rear.time() < t_end) rear.step();
+  CHECK(gap01(rear) == doctest::Approx(a - u * rear.time()).epsilon(1e-9));
+  CHECK(gap01(rear) < 1.55 * r);  // deep in sphere 1, unopposed
+}
+
 TEST_CASE("viscous boundary: a band moved onto less mass keeps its total impedance") {
   // Simulation::set_viscous_band scales the dashpots by the band's mass at initialize() over its
   // mass now: a band of two spheres moved onto one doubles that one's rate.

@@ -205,14 +205,30 @@ struct BondPass {
   BondLaw law;
   Law contact_law;
   bool form_at_release = false;  // Settings::bonds_form_at_release
+  const unsigned char* loose;    // with it: LoosePass's, per element
 
   ICEDEM_HD void operator()(PairIndex b) const {
     const Index i = bonds.i[b], j = bonds.j[b];
     const unsigned char fi = e.flags[i], fj = e.flags[j];
     if ((fi & fj) & dormant) return;  // at rest in the rigid reservoir: its outputs stay zero
-    // Between the reservoir and the live ice: nothing until release forms it (FormAtRelease).
-    // Its outputs were never written: an element is dormant only from its start.
-    if (form_at_release && ((fi | fj) & dormant)) return;
+    // Between the reservoir and the live ice: no bond until release forms it (FormAtRelease).
+    // Nor a contact with the domain's intact rear, which heaves and pitches while the reservoir
+    // only translates: touching it, the rigid reservoir would clamp it (issue 10: breaks ahead
+    // of the feed line). But a loose piece (no intact bond to live ice) that the reservoir
+    // catches up with is pushed by it through the contact law, as ice on ice: a bonded pair is
+    // not in the contact list, and without this the piece sank into the reservoir unopposed (a
+    // run guard trip at 0.53 r of overlap).
+    if (form_at_release && ((fi | fj) & dormant)) {
+      if (loose[(fi & dormant) ? j : i]) {
+        element_contact<Shape>(e, i, j, bonds.history[b], materials, contact_law, dt, out, b);
+      } else {
+        bonds.history[b] = {};
+        out.force[b] = {};
+        out.torque_i[b] = {};
+        out.energy[b] = T(0);
+      }
+      return;
+    }
     if ((fi | fj) & retired) {
       out.force[b] = {};
       out.torque_i[b] = {};
@@ -253,7 +269,7 @@ ICEDEM_HD inline bool in_box(const math::Vec3<T>& p, const math::Vec3<T>& lo, co
 /// such a bond has carried nothing while the reservoir moved, and the new ice freezes onto the
 /// domain where it meets it. A bond between two freed elements keeps its state: the reservoir
 /// moved them rigidly, their bond is still at rest. Run before ReleaseInBox.
-template <class BondLaw, class T>
+template <class BondLaw, class History, class T>
 struct FormAtRelease {
   const math::Vec3<T>* x;
   const T* radius;
@@ -261,6 +277,7 @@ struct FormAtRelease {
   const Index* bi;
   const Index* bj;
   typename BondLaw::State* state;
+  History* history;  // a loose piece's contact with the reservoir, which the bond replaces
   typename BondLaw::Params params;
   math::Vec3<T> lo, hi;
   ICEDEM_HD void operator()(PairIndex b) const {
@@ -270,6 +287,33 @@ struct FormAtRelease {
     const Index d = (fi & dormant) ? i : j;
     if (!in_box(x[d], lo, hi) || state[b].mode != bonds::BreakMode::intact) return;
     state[b] = BondLaw::create(params, x[i], x[j], radius[i], radius[j]);
+    history[b] = {};
+  }
+};
+
+/// Whether each element is a loose piece (Settings::bonds_form_at_release): live, and without
+/// an intact bond to another live element (its bonds broken, or only waiting ones to the
+/// reservoir). Read from the last step's breaks before BondPass, so that no bond pass reads
+/// what another writes.
+struct LoosePass {
+  Rows rows;
+  const Index* bi;
+  const Index* bj;
+  const std::uint32_t* break_step;  // all ones while intact
+  const unsigned char* flags;
+  unsigned char* loose;
+  ICEDEM_HD void operator()(Index k) const {
+    unsigned char out = 0;
+    if (!(flags[k] & (dormant | retired))) {
+      out = 1;
+      for (PairIndex q = rows.offset[k]; out && q < rows.offset[k + 1]; ++q)
+        if (break_step[q] == 0xffffffffu && !(flags[bj[q]] & (dormant | retired))) out = 0;
+      for (PairIndex q = rows.offset_j[k]; out && q < rows.offset_j[k + 1]; ++q) {
+        const PairIndex b = rows.by_j[q];
+        if (break_step[b] == 0xffffffffu && !(flags[bi[b]] & (dormant | retired))) out = 0;
+      }
+    }
+    loose[k] = out;
   }
 };
 

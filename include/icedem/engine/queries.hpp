@@ -312,6 +312,7 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
     add(bonds_.history);
     add(bonds_.break_step);
     add(bonds_.break_point);
+    add(bonds_.loose);
     add(cells_.keys);
     add(cells_.sorted);
     add(cells_.begin);

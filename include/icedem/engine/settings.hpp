@@ -56,7 +56,9 @@ struct Settings {
   /// so the rigid reservoir holds the domain's rear in every direction. true: it carries nothing
   /// until release() frees its dormant end, and is formed then at that moment's geometry (new
   /// ice freezing onto the domain's rear face, which only the viscous boundary drives: a fed
-  /// sheet whose rear is a transmitting face, not a clamp).
+  /// sheet whose rear is a transmitting face, not a clamp). Its pair touches through the
+  /// contact law only while the live end is a loose piece, with no intact bond to live ice
+  /// (the reservoir pushes rubble it catches up with, but does not clamp the intact rear).
   bool bonds_form_at_release = false;
 };
 

@@ -102,15 +102,16 @@ class Simulation : public SimulationQueries<P> {
     require_initialized();
     if constexpr (BondLaw::enabled)
       if (settings_.bonds_form_at_release)
-        launch(bonds_.size(), detail::FormAtRelease<BondLaw, T>{.x = detail::raw(elements_.x),
-                                                                .radius = detail::raw(elements_.radius),
-                                                                .flags = detail::raw(elements_.flags),
-                                                                .bi = detail::raw(bonds_.i),
-                                                                .bj = detail::raw(bonds_.j),
-                                                                .state = detail::raw(bonds_.state),
-                                                                .params = bond_params_,
-                                                                .lo = lo,
-                                                                .hi = hi});
+        launch(bonds_.size(), detail::FormAtRelease<BondLaw, History, T>{.x = detail::raw(elements_.x),
+                                                                         .radius = detail::raw(elements_.radius),
+                                                                         .flags = detail::raw(elements_.flags),
+                                                                         .bi = detail::raw(bonds_.i),
+                                                                         .bj = detail::raw(bonds_.j),
+                                                                         .state = detail::raw(bonds_.state),
+                                                                         .history = detail::raw(bonds_.history),
+                                                                         .params = bond_params_,
+                                                                         .lo = lo,
+                                                                         .hi = hi});
     launch(n_, detail::ReleaseInBox<T>{
                    .x = detail::raw(elements_.x), .flags = detail::raw(elements_.flags), .lo = lo, .hi = hi});
     moved_[0] = 1u;  // new lists at the next step: the freed elements get their wall rows
@@ -444,6 +445,7 @@ class Simulation : public SimulationQueries<P> {
       bonds_.out.assign(nb);
       bonds_.history.assign(nb, History{});
       bonds_.break_step.assign(nb, 0xffffffffu);
+      bonds_.loose.assign(settings_.bonds_form_at_release ? n_ : 0, 0);
       bonds_.break_point.assign(nb, V3{});
     } else {
       bonds_.offset.assign(n_ + 1, 0);
@@ -615,17 +617,24 @@ class Simulation : public SimulationQueries<P> {
                                                                 .table = table_view(),
                                                                 .status = detail::raw(contacts_.status)});
     if constexpr (BondLaw::enabled) {
-      launch(bonds_.size(),
-             detail::BondPass<BondLaw, Shape, Law, T>{.e = ev,
-                                                      .bonds = bonds_.view(),
-                                                      .params = bond_params_,
-                                                      .materials = materials,
-                                                      .out = bonds_.out.view(),
-                                                      .step = static_cast<std::uint32_t>(step_ + 1),
-                                                      .dt = dt,
-                                                      .law = BondLaw{},
-                                                      .contact_law = Law{},
-                                                      .form_at_release = settings_.bonds_form_at_release});
+      if (settings_.bonds_form_at_release)
+        launch(n_, detail::LoosePass{.rows = bonds_.gather().rows,
+                                     .bi = detail::raw(bonds_.i),
+                                     .bj = detail::raw(bonds_.j),
+                                     .break_step = detail::raw(bonds_.break_step),
+                                     .flags = detail::raw(elements_.flags),
+                                     .loose = detail::raw(bonds_.loose)});
+      launch(bonds_.size(), detail::BondPass<BondLaw, Shape, Law, T>{.e = ev,
+                                                                     .bonds = bonds_.view(),
+                                                                     .params = bond_params_,
+                                                                     .materials = materials,
+                                                                     .out = bonds_.out.view(),
+                                                                     .step = static_cast<std::uint32_t>(step_ + 1),
+                                                                     .dt = dt,
+                                                                     .law = BondLaw{},
+                                                                     .contact_law = Law{},
+                                                                     .form_at_release = settings_.bonds_form_at_release,
+                                                                     .loose = detail::raw(bonds_.loose)});
     }
     if (!wall_info_.empty()) {
       launch(n_, detail::WallPass<Shape, Law, T>{.e = ev,

@@ -131,6 +131,10 @@ struct BondColumns {
   vec<History> history;           // contact history of a broken bond's pair
   vec<std::uint32_t> break_step;  // all ones while intact
   vec<math::Vec3<T>> break_point;
+  // With Settings::bonds_form_at_release, per element: 1 for a live one without an intact bond
+  // to live ice (a loose piece), which a waiting bond's dormant end touches (LoosePass); empty
+  // without the setting.
+  vec<unsigned char> loose;
 
   std::size_t size() const { return i.size(); }
   BondView<State, History, T> view() {

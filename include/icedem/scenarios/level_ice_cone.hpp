@@ -84,7 +84,8 @@ struct LevelIceCone {
     ///     in front of the feed line, fixed in space as the ice drifts through it; the reservoir's
     ///     bonds to the domain carry nothing until its ice crosses the feed line and freezes on
     ///     (Settings::bonds_form_at_release), and the reservoir follows the band's mean velocity,
-    ///     so that it neither pushes the domain nor opens a gap behind it.
+    ///     so that it neither pushes the domain nor opens a gap behind it; a loose piece it catches
+    ///     up with it pushes through the contact law.
     int drive = 2;
     /// Ice that has drifted this far past the cone axis leaves the domain, m; 0 = it stays.
     double sink_distance = 0.0;
