@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -492,4 +493,40 @@ TEST_CASE("a wall's triangle grid gives the candidate rows of a scan of all its 
   }
   CHECK(differing == 0);
   CHECK(rows > n);  // most points are within reach of some triangles
+}
+
+TEST_CASE("a step places only the triangles near elements, and wall_triangles every one where its motion puts it") {
+  // Between rebuilds a step places only the triangles the element-wall rows name; the output
+  // places the rest. A paddle turning about a pivot and a far one translating, a sphere beside
+  // the first: after 2000 steps every triangle of both is motion.place(reference, t) bit for bit
+  // (the placement a step of every triangle made), and the sphere feels the near paddle.
+  const TriangleMesh paddle{"paddle", {{0, -1, -1}, {0, 1, -1}, {0, 1, 1}, {0, -1, 1}}, {{0, 1, 2}, {0, 2, 3}}};
+  TriangleMesh far = paddle;
+  far.name = "far";
+  for (auto& v : far.vertices) v.x += 50.0;
+  const icedem::WallMotion<T> turning{{}, {0, 0, -0.2}, {-0.3, -0.5, -0.4}}, sliding{{0.3, 0.1, 0}, {}, {}};
+  icedem::Simulation<P> sim(dry(false));
+  const auto ice = sim.add_material(icedem::contact::sea_ice());
+  sim.add_element({radius + 1e-3, 0.1, 0.05}, radius, ice);
+  const unsigned near_wall = sim.add_wall(paddle, ice, turning), far_wall = sim.add_wall(far, ice, sliding);
+  sim.initialize();
+  bool touched = false;
+  for (int k = 0; k < 2000; ++k) {
+    sim.step();
+    touched = touched || norm(sim.force(0)) > 0;
+  }
+  CHECK(touched);
+  for (const auto& [w, mesh, motion] : {std::tuple{near_wall, &paddle, turning},
+                                        std::tuple{far_wall, static_cast<const TriangleMesh*>(&far), sliding}}) {
+    const auto tris = sim.wall_triangles(w);
+    REQUIRE(tris.size() == mesh->triangles.size());
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      const auto& idx = mesh->triangles[t];
+      const V3 a = motion.place(mesh->vertices[idx[0]], sim.time());
+      const V3 c = motion.place(mesh->vertices[idx[2]], sim.time());
+      CHECK(tris[t].a.x == a.x);
+      CHECK(tris[t].a.y == a.y);
+      CHECK(tris[t].c.z == c.z);
+    }
+  }
 }

@@ -257,7 +257,7 @@ TEST_CASE("memory: the floe-field estimate's columns are what a built polyhedron
   // Within 1.5 %: measured 1.15 % (3680 B), of which the wall rows' force, moment, torque and
   // status columns, resized in place from 34 to 37 rows, doubled their capacity to 68 rows
   // (+2860 B), and the cone's 480 triangles have 843 entries in their grid (+1452 B); the K = 16
-  // keyed history slots of every pair and wall row (1792 of the 1888 B of each) are exact. A
+  // keyed history slots of every pair and wall row (1792 of the 1888 and 1892 B) are exact. A
   // missed history column would show (each is 10-18 % of these bytes); one of a few bytes a row
   // would not (a status column: 0.5 %).
   CHECK(held == doctest::Approx(e.device_bytes).epsilon(0.015));

@@ -68,8 +68,9 @@ struct ColumnBytes {
   /// triangle grid (a triangle in several grid cells has more: the cone's have 2.6).
   static constexpr std::size_t triangle = 2 * sizeof(Triangle<T>) + 2 * sizeof(unsigned);
   /// WallColumns per element-wall row: its triangle and that of the previous rebuild, a history
-  /// slot and its previous copy, the force and moment on the wall and the torque on the element.
-  static constexpr std::size_t wall_row = 2 * sizeof(unsigned) + 2 * sizeof(History) + 3 * sizeof(V3);
+  /// slot and its previous copy, the force and moment on the wall and the torque on the element,
+  /// and (at most) one entry of the list of triangles the rows name.
+  static constexpr std::size_t wall_row = 3 * sizeof(unsigned) + 2 * sizeof(History) + 3 * sizeof(V3);
   /// The host's copies while a model is built and initialised (engine/model.hpp: x, v, w, f_ext,
   /// radius, material, flags, water cell; initialize(): mass, inv_mass, inv_inertia), and the
   /// builder's packing (centre, radius and water cell in double) before it is added.

@@ -180,9 +180,16 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
     for (const auto& s : h) n += s.key != 0u ? 1u : 0u;
     return n;
   }
-  /// Current placement of a wall's triangles (output).
+  /// Current placement of a wall's triangles (output). A step places only the triangles that
+  /// elements are near: the rest are placed here, on the backend, as a rebuild would.
   std::vector<Triangle<T>> wall_triangles(unsigned wall) const {
-    const auto all = detail::to_host(walls_.current);
+    vec<Triangle<T>> placed(walls_.reference.size());
+    Backend::for_each(placed.size(), detail::PlaceTriangles<T>{.reference = detail::raw(walls_.reference),
+                                                               .wall_of = detail::raw(walls_.wall_of),
+                                                               .motion = detail::raw(walls_.motion),
+                                                               .current = detail::raw(placed),
+                                                               .t = time_});
+    const auto all = detail::to_host(placed);
     const auto& w = wall_info_.at(wall);
     const unsigned last = wall + 1 < wall_info_.size() ? wall_info_[wall + 1].first : static_cast<unsigned>(all.size());
     return std::vector<Triangle<T>>(all.begin() + w.first, all.begin() + last);
@@ -319,6 +326,7 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
     add(cells_.end);
     add(walls_.reference);
     add(walls_.current);
+    add(walls_.listed);
     add(walls_.wall_of);
     add(walls_.material);
     add(walls_.begin);

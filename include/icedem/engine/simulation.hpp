@@ -20,6 +20,8 @@
 #include <thrust/fill.h>
 #include <thrust/host_vector.h>
 #include <thrust/scan.h>
+#include <thrust/sort.h>
+#include <thrust/unique.h>
 
 #include "icedem/contact/material.hpp"
 #include "icedem/engine/checkpoint.hpp"
@@ -273,8 +275,13 @@ class Simulation : public SimulationQueries<P> {
                                                 .reach2 = rebuild_reach2(t_new),
                                                 .moved = detail::raw(moved_)});
     time_ = t_new;
-    place_walls();
-    if (needs_rebuild()) rebuild();
+    // A rebuild scans every triangle; a step between rebuilds reads only those its rows name.
+    if (needs_rebuild()) {
+      place_walls();
+      rebuild();
+    } else {
+      place_listed_walls();
+    }
     force_pass(dt_);
     ++step_;
     // No wait here: the next step's DriftPass queues behind this force pass, and its rebuild
@@ -476,13 +483,23 @@ class Simulation : public SimulationQueries<P> {
     place_walls();
   }
 
+  detail::PlaceTriangles<T> wall_placement() {
+    return {.reference = detail::raw(walls_.reference),
+            .wall_of = detail::raw(walls_.wall_of),
+            .motion = detail::raw(walls_.motion),
+            .current = detail::raw(walls_.current),
+            .t = time_};
+  }
+  /// Places every wall triangle at the current time.
   void place_walls() {
     if (h_tri_.empty()) return;
-    launch(h_tri_.size(), detail::PlaceTriangles<T>{.reference = detail::raw(walls_.reference),
-                                                    .wall_of = detail::raw(walls_.wall_of),
-                                                    .motion = detail::raw(walls_.motion),
-                                                    .current = detail::raw(walls_.current),
-                                                    .t = time_});
+    launch(h_tri_.size(), wall_placement());
+  }
+  /// Places the triangles the element-wall rows name (walls_.listed) at the current time.
+  void place_listed_walls() {
+    if (walls_.listed.empty()) return;
+    launch(walls_.listed.size(),
+           detail::PlaceListedTriangles<T>{.place = wall_placement(), .list = detail::raw(walls_.listed)});
   }
 
   /// Squared displacement from the last rebuild above which an element needs new lists: half
@@ -594,6 +611,11 @@ class Simulation : public SimulationQueries<P> {
                                                               .old_partner = detail::raw(walls_.old_triangle),
                                                               .old_history = detail::raw(walls_.old_history)});
     }
+    walls_.listed.resize(nq);
+    thrust::copy(Backend::policy(), walls_.triangle.begin(), walls_.triangle.end(), walls_.listed.begin());
+    thrust::sort(Backend::policy(), walls_.listed.begin(), walls_.listed.end());
+    walls_.listed.resize(static_cast<std::size_t>(
+        thrust::unique(Backend::policy(), walls_.listed.begin(), walls_.listed.end()) - walls_.listed.begin()));
     walls_.force.resize(nq);
     if constexpr (shapes::wall_features_of<Shape>()) walls_.status.resize(nq);
     walls_.moment.resize(nq);

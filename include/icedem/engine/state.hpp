@@ -162,6 +162,9 @@ struct WallColumns {
   vec<unsigned> wall_of, material, begin;  // begin: triangle range of each wall
   vec<WallMotion<T>> motion;
   vec<WallGridInfo<T>> grid;  // each wall's triangle grid (wall_grid.hpp)
+  // The triangles the rows name, distinct and ascending: between two rebuilds a step reads no
+  // other, so only these are placed (a ship's hull of 5848 triangles near 29 floes).
+  vec<unsigned> listed;
   vec<unsigned> grid_cell_begin, grid_cell_triangles;
   vec<V3> box_lo, box_hi;                // wall bounding boxes at the last rebuild
   vec<PairIndex> offset, old_offset;     // rows by element

@@ -60,6 +60,14 @@ struct PlaceTriangles {
   }
 };
 
+/// Places the listed triangles at time t, as PlaceTriangles places every one.
+template <class T>
+struct PlaceListedTriangles {
+  PlaceTriangles<T> place;
+  const unsigned* list;
+  ICEDEM_HD void operator()(unsigned k) const { place(list[k]); }
+};
+
 /// Squared distance from p to the triangle.
 template <class T>
 ICEDEM_HD ICEDEM_INLINE T distance2(const math::Vec3<T>& p, const Triangle<T>& tri) {
