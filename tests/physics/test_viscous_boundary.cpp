@@ -167,25 +167,40 @@ TEST_CASE("viscous boundary: a fed bar stays semi-infinite, its reservoir bonded
   CHECK(rigid.reservoir_speed == v0);
 }
 
-TEST_CASE("viscous boundary: a reservoir's bond waits, and forms where the freed ice meets the domain") {
-  // A free sphere at rest, two dormant ones approaching it at u (bonded 0-1-2, spacing a). While
-  // sphere 1 is dormant, bond 0-1 carries nothing: sphere 0 stays at rest. Freed at t1, sphere 1
-  // is bonded where it is, a - u t1 from sphere 0: one step later bond 0-1 carries the closing of
-  // one step, u dt, not u t1 (had it kept its length at creation). Bond 1-2 waits on.
-  constexpr double u = 0.5;  // m/s
+namespace {
+
+/// A simulation without gravity whose reservoir bonds wait (Settings::bonds_form_at_release),
+/// with elastic sea ice (restitution 1) as material 0; set_unbreakable_bonds gives it the
+/// chain's bonds, too strong to break.
+Sim waiting_reservoir() {
   icedem::Settings<double> s;
   s.gravity = {0, 0, 0};
   s.bonds_form_at_release = true;
   auto ice = icedem::contact::sea_ice();
   ice.restitution = 1.0;
   Sim sim(s);
-  const auto mat = sim.add_material(ice);
-  for (int i = 0; i < 3; ++i) sim.add_element({i * a, 0, 0}, r, mat, {i == 0 ? 0.0 : -u, 0, 0});
+  sim.add_material(ice);
+  return sim;
+}
+void set_unbreakable_bonds(Sim& sim) {
   sim.set_bond_params({.modulus = e_b,
                        .stiffness_ratio = 2.5,
                        .radius_multiplier = 1.0,
                        .tensile_strength = 1e15,
                        .shear_strength = 1e15});
+}
+
+}  // namespace
+
+TEST_CASE("viscous boundary: a reservoir's bond waits, and forms where the freed ice meets the domain") {
+  // A free sphere at rest, two dormant ones approaching it at u (bonded 0-1-2, spacing a). While
+  // sphere 1 is dormant, bond 0-1 carries nothing: sphere 0 stays at rest. Freed at t1, sphere 1
+  // is bonded where it is, a - u t1 from sphere 0: one step later bond 0-1 carries the closing of
+  // one step, u dt, not u t1 (had it kept its length at creation). Bond 1-2 waits on.
+  constexpr double u = 0.5;  // m/s
+  Sim sim = waiting_reservoir();
+  for (int i = 0; i < 3; ++i) sim.add_element({i * a, 0, 0}, r, 0, {i == 0 ? 0.0 : -u, 0, 0});
+  set_unbreakable_bonds(sim);
   sim.add_bond(0, 1);
   sim.add_bond(1, 2);
   sim.make_dormant(1);
@@ -221,21 +236,11 @@ TEST_CASE("viscous boundary: the reservoir pushes a loose piece as ice on ice, a
   // face would clamp it, issue 10).
   constexpr double u = 0.5;  // m/s
   auto build = [&](bool with_rear) {
-    icedem::Settings<double> s;
-    s.gravity = {0, 0, 0};
-    s.bonds_form_at_release = true;
-    auto ice = icedem::contact::sea_ice();
-    ice.restitution = 1.0;
-    Sim sim(s);
-    const auto mat = sim.add_material(ice);
-    sim.add_element({0, 0, 0}, r, mat, {-u, 0, 0});
-    sim.add_element({-a, 0, 0}, r, mat);
-    if (with_rear) sim.add_element({a, 0, 0}, r, mat, {-u, 0, 0});
-    sim.set_bond_params({.modulus = e_b,
-                         .stiffness_ratio = 2.5,
-                         .radius_multiplier = 1.0,
-                         .tensile_strength = 1e15,
-                         .shear_strength = 1e15});
+    Sim sim = waiting_reservoir();
+    sim.add_element({0, 0, 0}, r, 0, {-u, 0, 0});
+    sim.add_element({-a, 0, 0}, r, 0);
+    if (with_rear) sim.add_element({a, 0, 0}, r, 0, {-u, 0, 0});
+    set_unbreakable_bonds(sim);
     sim.add_bond(0, 1);
     if (with_rear) sim.add_bond(0, 2);
     sim.make_dormant(1);
