@@ -338,6 +338,7 @@ struct Checkpoint {
     from_host(s.walls_.moment, wm);
     from_host(s.walls_.torque, wt);
     if constexpr (shapes::wall_features_of<typename Sim::Shape>()) from_host(s.walls_.status, wstatus);
+    s.list_wall_triangles();  // the rows' triangles, which a step places (Simulation::step)
     s.place_walls();
     Sim::Backend::synchronize();
   }

@@ -495,6 +495,15 @@ class Simulation : public SimulationQueries<P> {
     if (h_tri_.empty()) return;
     launch(h_tri_.size(), wall_placement());
   }
+  /// Lists the triangles the element-wall rows name, distinct and ascending (walls_.listed):
+  /// after a rebuild, and after a checkpoint's rows are restored.
+  void list_wall_triangles() {
+    walls_.listed.resize(walls_.triangle.size());
+    thrust::copy(Backend::policy(), walls_.triangle.begin(), walls_.triangle.end(), walls_.listed.begin());
+    thrust::sort(Backend::policy(), walls_.listed.begin(), walls_.listed.end());
+    walls_.listed.resize(static_cast<std::size_t>(
+        thrust::unique(Backend::policy(), walls_.listed.begin(), walls_.listed.end()) - walls_.listed.begin()));
+  }
   /// Places the triangles the element-wall rows name (walls_.listed) at the current time.
   void place_listed_walls() {
     if (walls_.listed.empty()) return;
@@ -611,11 +620,7 @@ class Simulation : public SimulationQueries<P> {
                                                               .old_partner = detail::raw(walls_.old_triangle),
                                                               .old_history = detail::raw(walls_.old_history)});
     }
-    walls_.listed.resize(nq);
-    thrust::copy(Backend::policy(), walls_.triangle.begin(), walls_.triangle.end(), walls_.listed.begin());
-    thrust::sort(Backend::policy(), walls_.listed.begin(), walls_.listed.end());
-    walls_.listed.resize(static_cast<std::size_t>(
-        thrust::unique(Backend::policy(), walls_.listed.begin(), walls_.listed.end()) - walls_.listed.begin()));
+    list_wall_triangles();
     walls_.force.resize(nq);
     if constexpr (shapes::wall_features_of<Shape>()) walls_.status.resize(nq);
     walls_.moment.resize(nq);
