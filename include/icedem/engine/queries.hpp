@@ -184,11 +184,7 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
   /// elements are near: the rest are placed here, on the backend, as a rebuild would.
   std::vector<Triangle<T>> wall_triangles(unsigned wall) const {
     vec<Triangle<T>> placed(walls_.reference.size());
-    Backend::for_each(placed.size(), detail::PlaceTriangles<T>{.reference = detail::raw(walls_.reference),
-                                                               .wall_of = detail::raw(walls_.wall_of),
-                                                               .motion = detail::raw(walls_.motion),
-                                                               .current = detail::raw(placed),
-                                                               .t = time_});
+    Backend::for_each(placed.size(), wall_placement(detail::raw(placed)));
     const auto all = detail::to_host(placed);
     const auto& w = wall_info_.at(wall);
     const unsigned last = wall + 1 < wall_info_.size() ? wall_info_[wall + 1].first : static_cast<unsigned>(all.size());
@@ -354,6 +350,15 @@ class SimulationQueries : public Model<typename P::scalar, typename P::bond> {
 
  protected:
   explicit SimulationQueries(Settings<T> settings) : settings_(settings) {}
+
+  /// The wall triangles' placement at the current time, written to `into` (one slot per triangle).
+  detail::PlaceTriangles<T> wall_placement(Triangle<T>* into) const {
+    return {.reference = detail::raw(walls_.reference),
+            .wall_of = detail::raw(walls_.wall_of),
+            .motion = detail::raw(walls_.motion),
+            .current = into,
+            .t = time_};
+  }
 
   using ModelBase::built_, ModelBase::materials_, ModelBase::bond_params_, ModelBase::wall_info_;
 

@@ -483,17 +483,10 @@ class Simulation : public SimulationQueries<P> {
     place_walls();
   }
 
-  detail::PlaceTriangles<T> wall_placement() {
-    return {.reference = detail::raw(walls_.reference),
-            .wall_of = detail::raw(walls_.wall_of),
-            .motion = detail::raw(walls_.motion),
-            .current = detail::raw(walls_.current),
-            .t = time_};
-  }
   /// Places every wall triangle at the current time.
   void place_walls() {
     if (h_tri_.empty()) return;
-    launch(h_tri_.size(), wall_placement());
+    launch(h_tri_.size(), Base::wall_placement(detail::raw(walls_.current)));
   }
   /// Lists the triangles the element-wall rows name, distinct and ascending (walls_.listed):
   /// after a rebuild, and after a checkpoint's rows are restored.
@@ -508,7 +501,8 @@ class Simulation : public SimulationQueries<P> {
   void place_listed_walls() {
     if (walls_.listed.empty()) return;
     launch(walls_.listed.size(),
-           detail::PlaceListedTriangles<T>{.place = wall_placement(), .list = detail::raw(walls_.listed)});
+           detail::PlaceListedTriangles<T>{.place = Base::wall_placement(detail::raw(walls_.current)),
+                                           .list = detail::raw(walls_.listed)});
   }
 
   /// Squared displacement from the last rebuild above which an element needs new lists: half

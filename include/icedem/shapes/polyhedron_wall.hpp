@@ -79,22 +79,17 @@ ICEDEM_HD bool polyhedron_triangle_apart(const CoreView<T>& a, const Pose<T>& pa
   const T cr_norm = math::norm(cr);
   if (!(cr_norm > T(0))) return false;  // degenerate: the full routine says so
   auto l1 = [](const V& v) { return std::abs(v.x) + std::abs(v.y) + std::abs(v.z); };
-  const T scale = l1(pa.x) + reach + l1(tri_a);
-  const T need = r + polyhedron_apart_tol<T> * scale;
-  // The triangle's plane: the core's vertices all more than `need` on one side.
+  const T need = r + polyhedron_apart_tol<T> * (l1(pa.x) + reach + l1(tri_a));
+  // The triangle as a core of three world-frame vertices (the identity pose), for polyhedra_apart's axis gaps: its
+  // plane from either side, then each core face's outward normal.
+  const V tv[3] = {tri_a, tri_b, tri_c};
+  CoreView<T> tri;
+  tri.vertices = tv;
+  tri.n_vertices = 3;
+  const Pose<T> world{};
   const V n = cr / cr_norm;
-  const V nb = math::rotate_inverse(pa.q, n);
-  const T s = math::dot(n, pa.x - tri_a);
-  if (s - detail::core_support(a, -nb) > need || -s - detail::core_support(a, nb) > need) return true;
-  // Each core face's outward normal: the triangle's three vertices all more than `need` in front of the core.
-  for (Index f = 0; f < a.n_faces; ++f) {
-    const V u = math::rotate(pa.q, a.face_normals[f]);
-    const T top = math::dot(u, pa.x) + detail::core_support(a, a.face_normals[f]);
-    const T da = math::dot(u, tri_a), db = math::dot(u, tri_b), dc = math::dot(u, tri_c);
-    const T lo = da < db ? (da < dc ? da : dc) : (db < dc ? db : dc);
-    if (lo - top > need) return true;
-  }
-  return false;
+  return detail::axis_gap(tri, world, a, pa, n) > need || detail::axis_gap(tri, world, a, pa, -n) > need ||
+         detail::face_axis_apart(a, pa, tri, world, need);
 }
 
 /// Contact points of the dilated core a (body frame placed by pa, dilation radius r, m; mass m, kg) with the wall
