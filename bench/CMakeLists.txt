@@ -22,6 +22,10 @@ if(ICEDEM_HAVE_OPENMP)
   target_link_libraries(peer_granular PRIVATE icedem::omp)
 endif()
 if(ICEDEM_BUILD_TESTS)
+  # Only that it works: the 1e4-element slab, 5 steps, a row with the floor probe's columns.
+  add_test(NAME bench_bonded_slab_smoke COMMAND bonded_slab_host 10000 5)
+  set_tests_properties(bench_bonded_slab_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+    "serial +9483 +50750 +0 +5 +[0-9.]+ +[0-9.e+]+ +[0-9]+ +[0-9]+ +[0-9.]+ +[0-9.e+]+ +[0-9]+ +[0-9.]+ +0\\.[0-9]+\n")
   # Only that it works (a benchmark, not a timed test): N = 500, 50 steps, one sane RESULT line.
   set(_peer_a_line "RESULT peer=icedem problem=granular backend=%s N=500 threads=[0-9]+ steps=50 .*particle_steps_per_s=[0-9.]+e\\+[0-9]+ .*contacts_per_sphere=[0-9.]+ .*ke_J=[0-9.e+-]+")
   string(REPLACE "%s" "serial" _peer_a_serial "${_peer_a_line}")

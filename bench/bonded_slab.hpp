@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "floor_probe.hpp"
 #include "icedem/icedem.hpp"
 #include "icedem/scenarios/ice_sheet.hpp"
 
@@ -21,6 +22,7 @@ struct SlabResult {
   double particle_steps_per_s;
   double device_bytes_per_element;
   double modelled_bytes_per_step;  // least traffic of one step from the layout, B
+  ProbeResult probe;               // the floor probe on the same bonds (floor_probe.hpp)
 };
 
 /// Least bytes one step must move: each array a pass touches read (and written) once; the
@@ -75,6 +77,7 @@ SlabResult run_slab(std::size_t n_target, int steps) {
   sim.run(steps);
   Backend::synchronize();
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const ProbeResult probe = run_floor_probe<Backend>(sim.state().x, sim.bond_ends(), sim.bond_states(), steps);
   return {Backend::name,
           sim.size(),
           sim.bond_count(),
@@ -83,18 +86,23 @@ SlabResult run_slab(std::size_t n_target, int steps) {
           sec,
           double(sim.size()) * steps / sec,
           double(sim.device_bytes()) / sim.size(),
-          modelled_bytes(sim)};
+          modelled_bytes(sim),
+          probe};
 }
 
 inline void print_header() {
-  std::printf("%-7s %10s %10s %10s %6s %9s %12s %10s %10s %9s\n", "backend", "elements", "bonds", "pairs", "steps",
-              "wall_s", "p-steps/s", "dev_B/el", "model_B/el", "GB/s");
+  std::printf("%-7s %10s %10s %10s %6s %9s %12s %10s %10s %9s %12s %10s %9s %9s\n", "backend", "elements", "bonds",
+              "pairs", "steps", "wall_s", "p-steps/s", "dev_B/el", "model_B/el", "GB/s", "probe_p-s/s", "probe_B/el",
+              "probe_GB/s", "of_probe");
 }
 inline void print_row(const SlabResult& r) {
   const double gbs = r.modelled_bytes_per_step * r.steps / r.seconds / 1e9;
-  std::printf("%-7s %10zu %10zu %10zu %6d %9.3f %12.4g %10.0f %10.0f %9.2f\n", r.backend.c_str(), r.elements, r.bonds,
-              r.pairs, r.steps, r.seconds, r.particle_steps_per_s, r.device_bytes_per_element,
-              r.modelled_bytes_per_step / r.elements, gbs);
+  const double probe_gbs = r.probe.modelled_bytes_per_step * r.probe.steps / r.probe.seconds / 1e9;
+  std::printf("%-7s %10zu %10zu %10zu %6d %9.3f %12.4g %10.0f %10.0f %9.2f %12.4g %10.0f %9.2f %9.3f\n",
+              r.backend.c_str(), r.elements, r.bonds, r.pairs, r.steps, r.seconds, r.particle_steps_per_s,
+              r.device_bytes_per_element, r.modelled_bytes_per_step / r.elements, gbs, r.probe.particle_steps_per_s,
+              r.probe.modelled_bytes_per_step / r.elements, probe_gbs,
+              r.particle_steps_per_s / r.probe.particle_steps_per_s);
 }
 
 }  // namespace icedem::bench
