@@ -2,6 +2,7 @@
 // Benchmark body: a floating bonded HCP ice slab, timed per step on one backend.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "floor_probe.hpp"
 #include "icedem/icedem.hpp"
 #include "icedem/scenarios/ice_sheet.hpp"
+#include "pass_split.hpp"
 
 namespace icedem::bench {
 
@@ -23,6 +25,8 @@ struct SlabResult {
   double device_bytes_per_element;
   double modelled_bytes_per_step;  // least traffic of one step from the layout, B
   ProbeResult probe;               // the floor probe on the same bonds (floor_probe.hpp)
+  std::vector<PassTime> passes;    // a second, shorter run timed pass by pass
+  int split_steps;
 };
 
 /// Least bytes one step must move: each array a pass touches read (and written) once; the
@@ -78,6 +82,9 @@ SlabResult run_slab(std::size_t n_target, int steps) {
   Backend::synchronize();
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const ProbeResult probe = run_floor_probe<Backend>(sim.state().x, sim.bond_ends(), sim.bond_states(), steps);
+  const int split_steps = std::max(1, std::min(steps, 20));
+  sim.time_passes(true);
+  sim.run(split_steps);
   return {Backend::name,
           sim.size(),
           sim.bond_count(),
@@ -87,7 +94,9 @@ SlabResult run_slab(std::size_t n_target, int steps) {
           double(sim.size()) * steps / sec,
           double(sim.device_bytes()) / sim.size(),
           modelled_bytes(sim),
-          probe};
+          probe,
+          sim.pass_times(),
+          split_steps};
 }
 
 inline void print_header() {
@@ -103,6 +112,7 @@ inline void print_row(const SlabResult& r) {
               r.device_bytes_per_element, r.modelled_bytes_per_step / r.elements, gbs, r.probe.particle_steps_per_s,
               r.probe.modelled_bytes_per_step / r.elements, probe_gbs,
               r.particle_steps_per_s / r.probe.particle_steps_per_s);
+  print_pass_split(r.passes, r.split_steps);
 }
 
 }  // namespace icedem::bench

@@ -30,13 +30,14 @@ struct Outcome {
   std::vector<icedem::BreakEvent<T>> breaks;
   std::size_t bonds = 0;
   std::uint64_t rebuilds = 0;
+  std::vector<icedem::PassTime> passes;  // with the pass clock on
 };
 
 /// An 8 x 8 x 4 block of 5 cm ice spheres on a cubic lattice (256 elements, 640 bonds) falls at
 /// 3 m/s, tilted and spinning, onto a floor of 2 x 12 x 12 triangles under water 0.15 m deep;
 /// the impact breaks part of the bonds.
 template <class Backend>
-Outcome drop_block(int steps) {
+Outcome drop_block(int steps, bool timed = false) {
   const T r = 0.05;
   icedem::Settings<T> s;
   s.water.enabled = true;
@@ -70,8 +71,12 @@ Outcome drop_block(int steps) {
     }
   sim.add_wall(floor, ice);
   sim.initialize();
+  sim.time_passes(timed);
+  const std::uint64_t rebuilds_before = sim.rebuild_count();
   sim.run(steps);
-  return {sim.state(), sim.breaks_since(0), sim.bond_count(), sim.rebuild_count()};
+  Outcome o{sim.state(), sim.breaks_since(0), sim.bond_count(), sim.rebuild_count(), sim.pass_times()};
+  o.rebuilds -= rebuilds_before;
+  return o;
 }
 
 /// A floating random-packed sheet (0.4 x 0.2 x 0.06 m, 580-odd elements) pushed by a dormant
@@ -115,7 +120,7 @@ Outcome push_floe(int steps) {
   sim.run(steps / 3);
   sim.retire_outside({-1, -1, -1}, {0.2, 1, 1});
   sim.run(steps - 2 * (steps / 3));
-  return {sim.state(), sim.breaks_since(0), sim.bond_count(), sim.rebuild_count()};
+  return {sim.state(), sim.breaks_since(0), sim.bond_count(), sim.rebuild_count(), {}};
 }
 
 template <class U>
@@ -164,6 +169,28 @@ TEST_CASE("a floating sheet with its water, dashpots and a fed reservoir gives b
   MESSAGE(a.breaks.size() << " of " << a.bonds << " bonds broke; " << a.rebuilds << " neighbour rebuilds");
   CHECK(a.breaks.size() > 0);
   check_identical(a, b);
+}
+
+TEST_CASE("the pass clock leaves the run bit for bit as it was and counts each pass once a step") {
+  const Outcome plain = drop_block<ICEDEM_TEST_BACKEND>(200);
+  const Outcome timed = drop_block<ICEDEM_TEST_BACKEND>(200, true);
+  check_identical(plain, timed);
+  CHECK(plain.passes.empty());
+  const auto calls = [&](const char* name) {
+    for (const auto& p : timed.passes)
+      if (p.name == name) return p.calls;
+    return std::uint64_t{0};
+  };
+  // Every step: one drift, one read-back, one bond pass, one element pass; a rebuild on some.
+  CHECK(calls("DriftPass") == 200);
+  CHECK(calls("rebuild check") == 200);
+  CHECK(calls("BondPass") == 200);
+  CHECK(calls("ElementPass") == 200);
+  CHECK(calls("rebuild") == timed.rebuilds);
+  CHECK(timed.rebuilds > 0);
+  // The rebuild's own launches count in its phase, not on their own.
+  CHECK(calls("CountWallCandidates") == 0);
+  for (const auto& p : timed.passes) CHECK(p.seconds >= 0);
 }
 
 #if defined(ICEDEM_HAVE_OMP)

@@ -28,6 +28,7 @@
 #include "icedem/engine/element_pass.hpp"
 #include "icedem/engine/flags.hpp"
 #include "icedem/engine/model.hpp"
+#include "icedem/engine/pass_clock.hpp"
 #include "icedem/engine/passes.hpp"
 #include "icedem/engine/policies.hpp"
 #include "icedem/engine/queries.hpp"
@@ -276,9 +277,13 @@ class Simulation : public SimulationQueries<P> {
                                                 .moved = detail::raw(moved_)});
     time_ = t_new;
     // A rebuild scans every triangle; a step between rebuilds reads only those its rows name.
-    if (needs_rebuild()) {
-      place_walls();
-      rebuild();
+    bool again = false;
+    clock_.template phase<Backend>("rebuild check", [&] { again = needs_rebuild(); });
+    if (again) {
+      clock_.template phase<Backend>("rebuild", [&] {
+        place_walls();
+        rebuild();
+      });
     } else {
       place_listed_walls();
     }
@@ -291,6 +296,17 @@ class Simulation : public SimulationQueries<P> {
   void run(std::uint64_t steps) {
     for (std::uint64_t s = 0; s < steps; ++s) step();
   }
+
+  // ---- where the time goes (engine/pass_clock.hpp) --------------------------------------------
+
+  /// Times every pass of the steps that follow (on), or stops (off); either way forgets the
+  /// last split. While on, each pass waits for the backend before and after it: read the
+  /// split, not the speed.
+  void time_passes(bool on) { clock_.enable(on); }
+  /// Wall time per pass since time_passes(true), in first-run order: each functor launched by
+  /// name (DriftPass, BondPass, ElementPass, ...), the neighbour rebuild ("rebuild") and its
+  /// check ("rebuild check", the step's one read-back) as phases.
+  const std::vector<PassTime>& pass_times() const { return clock_.entries(); }
 
   // ---- the shape's geometry (host copies: writers, tests) ------------------------------------
 
@@ -324,9 +340,10 @@ class Simulation : public SimulationQueries<P> {
       Base::band_momentum, Base::require_initialized;
 
   template <class F>
-  static void launch(std::size_t n, const F& f) {
-    Backend::for_each(n, f);
+  void launch(std::size_t n, const F& f) {
+    clock_.template pass<Backend, F>([&] { Backend::for_each(n, f); });
   }
+  detail::PassClock clock_;  // off unless time_passes(true)
 
   /// The shape table's view on the host (for the radii and mass properties) and on the backend
   /// (for the passes); NoTable for a shape without one.
