@@ -11,6 +11,7 @@
 #       profile (ncu per-kernel times of a few full-scale steps),
 #       study-compression, study-bending (size-effect study, the docs' D/L lists), slab,
 #       cuda-tests (CUDA backend against the Serial oracle; needs icedem_cuda_tests in TARGETS),
+#       cuda-physics (every physics test body on the Cuda backend; needs icedem_cuda_physics in TARGETS),
 #       cone-window-SEED (bench/cases/cone_model_window.cfg, packing seed SEED), cone-full-SEED
 #       (bench/cases/cone_jz20_fullscale.cfg, packing read from .packing-cache/ when carried): both
 #       stop at a checkpoint before their limit and continue from it when run again on the machine,
@@ -112,6 +113,8 @@ run_job() {
     ship-broken-default) timeout "$limit" $ex/ship_broken_ice_cuda output_dir=$runs/ship_broken_default ;;
     ship-study) timeout "$limit" $ex/ship_level_ice_study_cuda output_dir=$runs/ship_study ;;
     cuda-tests) timeout "$limit" $build/tests/cuda/icedem_cuda_tests --duration=true | tail -25 ;;
+    cuda-physics) timeout "$limit" $build/tests/cuda/icedem_cuda_physics --duration=true > "$out/cuda-physics.txt" 2>&1;
+                  grep -E "^\[doctest\]|ERROR|FAILED|TEST CASE" "$out/cuda-physics.txt" | tail -60 ;;
     slab) timeout "$limit" $build/bench/bonded_slab_cuda 10000000 100 ;;
     *) echo "unknown job $job" ;;
   esac
