@@ -5,38 +5,15 @@
 #include <cstdlib>
 
 #include "bonded_slab.hpp"
+#include "copy_bandwidth.hpp"
 #include "icedem/backends/cuda.hpp"
-
-namespace {
-/// Copy bandwidth (bytes read + written per second) of a 1 GiB device-to-device copy.
-double copy_bandwidth() {
-  const std::size_t bytes = std::size_t(1) << 30;
-  void *a = nullptr, *b = nullptr;
-  if (cudaMalloc(&a, bytes) != cudaSuccess || cudaMalloc(&b, bytes) != cudaSuccess) return 0;
-  cudaMemset(a, 1, bytes);
-  cudaEvent_t e0, e1;
-  cudaEventCreate(&e0);
-  cudaEventCreate(&e1);
-  cudaMemcpy(b, a, bytes, cudaMemcpyDeviceToDevice);
-  cudaEventRecord(e0);
-  const int reps = 10;
-  for (int k = 0; k < reps; ++k) cudaMemcpy(b, a, bytes, cudaMemcpyDeviceToDevice);
-  cudaEventRecord(e1);
-  cudaEventSynchronize(e1);
-  float ms = 0;
-  cudaEventElapsedTime(&ms, e0, e1);
-  cudaFree(a);
-  cudaFree(b);
-  return 2.0 * bytes * reps / (ms * 1e-3);
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   const std::size_t max_n = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 10000000;
   const int steps = argc > 2 ? std::atoi(argv[2]) : 100;
   cudaDeviceProp prop{};
   cudaGetDeviceProperties(&prop, 0);
-  const double bw = copy_bandwidth();
+  const double bw = icedem::bench::copy_bandwidth();
   std::printf("device: %s, measured copy bandwidth %.0f GB/s\n", prop.name, bw / 1e9);
   icedem::bench::print_header();
   for (std::size_t n = 10000; n <= max_n; n *= 10) {
