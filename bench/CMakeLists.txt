@@ -9,6 +9,16 @@ if(ICEDEM_HAVE_CUDA)
   add_executable(bonded_slab_cuda bonded_slab_cuda.cu)
   target_link_libraries(bonded_slab_cuda PRIVATE icedem::cuda)
 endif()
+# Broken ice: a floating field of colliding floes (dilated polyhedra), 1e4 floes upward.
+add_executable(floe_field_host floe_field_host.cpp)
+target_link_libraries(floe_field_host PRIVATE icedem::icedem)
+if(ICEDEM_HAVE_OPENMP)
+  target_link_libraries(floe_field_host PRIVATE icedem::omp)
+endif()
+if(ICEDEM_HAVE_CUDA)
+  add_executable(floe_field_cuda floe_field_cuda.cu)
+  target_link_libraries(floe_field_cuda PRIVATE icedem::cuda)
+endif()
 # Peer comparison, problem B (bonded FCC block in compression; shared/peers): Serial and, with OpenMP, Omp.
 add_executable(peer_bonded_block peer_bonded_block.cpp)
 target_link_libraries(peer_bonded_block PRIVATE icedem::icedem)
@@ -22,6 +32,12 @@ if(ICEDEM_HAVE_OPENMP)
   target_link_libraries(peer_granular PRIVATE icedem::omp)
 endif()
 if(ICEDEM_BUILD_TESTS)
+  # Only that it works (a benchmark, not a timed test): 100 floes, 20 steps, each backend's row
+  # with floes touching and no core through another ("ok"), none "BAD" (the exit code is not read).
+  add_test(NAME bench_floe_field_smoke COMMAND floe_field_host 100 20 100)
+  set_tests_properties(bench_floe_field_smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "\nserial +100 +20 +[0-9.]+ +[0-9.]+ +[0-9.e+]+ +[0-9.]+ +[0-9.]+ .* ok\n"
+    FAIL_REGULAR_EXPRESSION "BAD" ENVIRONMENT "OMP_NUM_THREADS=2")
   # Only that it works (a benchmark, not a timed test): N = 500, 50 steps, one sane RESULT line.
   set(_peer_a_line "RESULT peer=icedem problem=granular backend=%s N=500 threads=[0-9]+ steps=50 .*particle_steps_per_s=[0-9.]+e\\+[0-9]+ .*contacts_per_sphere=[0-9.]+ .*ke_J=[0-9.e+-]+")
   string(REPLACE "%s" "serial" _peer_a_serial "${_peer_a_line}")
