@@ -44,8 +44,9 @@ inline scenarios::broken_ice::IceParams floe_ice() {
 /// for the mean floe, below r / 2 = 5 mm (broken_ice::check_field).
 inline constexpr double floe_speed = 0.25;
 /// Simulated time stepped before the clock starts, s: the first rebuilds and allocations, and
-/// the gaps closing. A field of 1000 floes has 0.12 touching pairs per floe then (300 steps),
-/// 0.19 after 0.1 s: a granular gas whose collisions the restitution of 0.3 and the water damp.
+/// the gaps closing. A field of 1000 floes (297 warm-up steps) has 0.12 touching pairs per floe
+/// then, 0.20 after 297 steps more (`floe_field_host 1000 1|297 1000 serial`): a granular gas
+/// whose collisions the restitution of 0.3 and the water damp.
 inline constexpr double warm_up_time = 0.05;
 
 struct FloeResult {
