@@ -50,6 +50,12 @@ if(ICEDEM_BUILD_TESTS)
   add_test(NAME example_ship_level_ice_refuses_bad_input COMMAND ship_level_ice hull.draft=0.5)
   set_tests_properties(example_ship_level_ice_refuses_bad_input PROPERTIES WILL_FAIL TRUE)
 endif()
+# Where the intact ice lies against the hull (docs/ship-level/README.md: the first spike).
+icedem_add_example(ship_level_ice_gap ship_level_ice/gap.cpp)
+if(ICEDEM_BUILD_TESTS)
+  add_test(NAME example_ship_level_ice_gap_refuses_bad_input COMMAND ship_level_ice_gap hull.draft=0.5)
+  set_tests_properties(example_ship_level_ice_gap_refuses_bad_input PROPERTIES WILL_FAIL TRUE)
+endif()
 icedem_add_example(ship_level_ice_study ship_level_ice_study/main.cpp)
 if(ICEDEM_BUILD_TESTS)
   # Smoke run of CI size: 2 thicknesses x 2 speeds of the CI transit's hull and field (about a
