@@ -3,6 +3,7 @@
 // timed per step on one backend.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -10,11 +11,13 @@
 #include <random>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "icedem/icedem.hpp"
 #include "icedem/integrators/rigid_body_verlet.hpp"
 #include "icedem/scenarios/broken_ice.hpp"
 #include "icedem/shapes/dilated_polyhedron.hpp"
+#include "pass_split.hpp"
 
 namespace icedem::bench {
 
@@ -56,15 +59,17 @@ struct FloeResult {
   double dt;       // time step, s
   double seconds;  // wall time of the timed steps, s
   double floe_steps_per_s;
-  double pairs_per_floe;        // candidate pairs over floes, mean of the timed steps' first and last
-  double touching_per_floe;     // candidate pairs with a force over floes, after the last step
-  std::uint64_t rebuilds;       // neighbour rebuilds during the timed steps
-  double ns_per_pair;           // wall time / (steps x candidate pairs), ns
-  double state_bytes_per_floe;  // Simulation::device_bytes() per floe, B (host memory on host backends)
-  double table_bytes_per_floe;  // the shape table's (the cores, Simulation::table_bytes()) per floe, B
-  double kinetic_energy;        // J after the last step: Omp must give Serial's bit for bit
-  double max_depth;             // deepest contact point over r after the last step (Health), -
-  bool ok;                      // finite, no intersecting cores, and floes touching
+  double pairs_per_floe;         // candidate pairs over floes, mean of the timed steps' first and last
+  double touching_per_floe;      // candidate pairs with a force over floes, after the last step
+  std::uint64_t rebuilds;        // neighbour rebuilds during the timed steps
+  double ns_per_pair;            // wall time / (steps x candidate pairs), ns
+  double state_bytes_per_floe;   // Simulation::device_bytes() per floe, B (host memory on host backends)
+  double table_bytes_per_floe;   // the shape table's (the cores, Simulation::table_bytes()) per floe, B
+  double kinetic_energy;         // J after the last step: Omp must give Serial's bit for bit
+  double max_depth;              // deepest contact point over r after the last step (Health), -
+  bool ok;                       // finite, no intersecting cores, and floes touching
+  std::vector<PassTime> passes;  // a further, shorter run timed pass by pass (after the figures above)
+  int split_steps;
 };
 
 /// A square field of about n floes floating at their draft in still water (buoyancy, drag),
@@ -111,6 +116,9 @@ FloeResult run_floe_field(std::size_t n_target, int steps) {
   for (const auto& f : sim.contact_forces()) touching += f.x != 0 || f.y != 0 || f.z != 0;
   const auto h = sim.health();
   const auto kinetic = sim.energies();
+  const int split_steps = std::max(1, std::min(steps, 20));
+  sim.time_passes(true);
+  sim.run(std::uint64_t(split_steps));
   return {Backend::name,
           sim.size(),
           steps,
@@ -125,7 +133,9 @@ FloeResult run_floe_field(std::size_t n_target, int steps) {
           double(sim.table_bytes()) / n,
           kinetic.kinetic_translation + kinetic.kinetic_rotation,
           h.max_overlap,
-          h.nonfinite == 0 && h.intersecting == 0 && touching > 0};
+          h.nonfinite == 0 && h.intersecting == 0 && touching > 0,
+          sim.pass_times(),
+          split_steps};
 }
 
 inline void print_header() {
@@ -138,6 +148,7 @@ inline void print_row(const FloeResult& r) {
               r.backend.c_str(), r.floes, r.steps, r.dt * 1e6, r.seconds, r.floe_steps_per_s, r.pairs_per_floe,
               r.touching_per_floe, static_cast<unsigned long long>(r.rebuilds), r.ns_per_pair, r.state_bytes_per_floe,
               r.table_bytes_per_floe, r.kinetic_energy, r.max_depth, r.ok ? "ok" : "BAD");
+  print_pass_split(r.passes, r.split_steps);
 }
 
 }  // namespace icedem::bench
