@@ -113,8 +113,8 @@ run_job() {
     ship-broken-default) timeout "$limit" $ex/ship_broken_ice_cuda output_dir=$runs/ship_broken_default ;;
     ship-study) timeout "$limit" $ex/ship_level_ice_study_cuda output_dir=$runs/ship_study ;;
     cuda-tests) timeout "$limit" $build/tests/cuda/icedem_cuda_tests --duration=true | tail -25 ;;
-    cuda-physics) timeout "$limit" $build/tests/cuda/icedem_cuda_physics --duration=true > "$out/cuda-physics.txt" 2>&1;
-                  grep -E "^\[doctest\]|ERROR|FAILED|TEST CASE" "$out/cuda-physics.txt" | tail -60 ;;
+    cuda-physics) timeout "$limit" $build/tests/cuda/icedem_cuda_physics --duration=true > "$runs/cuda-physics.txt" 2>&1;
+                  grep -E "^\[doctest\]|ERROR|FAILED|TEST CASE" "$runs/cuda-physics.txt" | tail -60 ;;
     slab) timeout "$limit" $build/bench/bonded_slab_cuda 10000000 100 ;;
     *) echo "unknown job $job" ;;
   esac
