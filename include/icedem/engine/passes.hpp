@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <type_traits>
 
 #include "icedem/bonds/concepts.hpp"
@@ -90,14 +91,21 @@ template <class Shape, class Law, class T>
 ICEDEM_HD ICEDEM_INLINE void element_contact(const ElementView<T>& e, Index i, Index j, typename Law::History& history,
                                              const MaterialTable<Law, T>& materials, const Law& law, T dt,
                                              const PairOut<T>& out, PairIndex p) {
-  const auto pc = Shape::pair_contact(e.x[i], e.radius[i], e.mass[i], e.x[j], e.radius[j], e.mass[j]);
-  if (pc.geometry.overlap <= T(0)) {
+  // Bounding spheres apart by more than round-off (the broad phase's own test, the radius bounds
+  // the shape): no contact, so skip the narrow phase's square root and divisions. Most
+  // candidate pairs of a granular bed are such (2.6 candidates per contact in the peers' settle,
+  // bench/NOTES.md); the margin keeps every pair the narrow phase would touch, bit for bit.
+  const auto apart = [&] {
     history = {};
     out.force[p] = {};
     out.torque_i[p] = {};
     out.energy[p] = T(0);
-    return;
-  }
+  };
+  const math::Vec3<T> gap = e.x[j] - e.x[i];
+  const T reach = e.radius[i] + e.radius[j];
+  if (math::norm2(gap) > reach * reach * (T(1) + T(64) * std::numeric_limits<T>::epsilon())) return apart();
+  const auto pc = Shape::pair_contact(e.x[i], e.radius[i], e.mass[i], e.x[j], e.radius[j], e.mass[j]);
+  if (pc.geometry.overlap <= T(0)) return apart();
   const math::Vec3<T> ai = pc.point - e.x[i], aj = pc.point - e.x[j];
   const contact::RelativeMotion<T> rel{(e.v[j] + math::cross(e.w[j], aj)) - (e.v[i] + math::cross(e.w[i], ai)),
                                        e.w[j] - e.w[i]};
