@@ -320,6 +320,17 @@ struct WallPass {
   }
 
   /// A sphere: its centre against the rows.
+  /// Squared distance from x to the bounding box of triangle t, m^2 (0 inside it).
+  ICEDEM_HD static T box_distance2(const math::Vec3<T>& x, const Triangle<T>& t) {
+    T d2 = T(0);
+    for (int k = 0; k < 3; ++k) {
+      const T lo = t.a[k] < t.b[k] ? (t.a[k] < t.c[k] ? t.a[k] : t.c[k]) : (t.b[k] < t.c[k] ? t.b[k] : t.c[k]);
+      const T hi = t.a[k] > t.b[k] ? (t.a[k] > t.c[k] ? t.a[k] : t.c[k]) : (t.b[k] > t.c[k] ? t.b[k] : t.c[k]);
+      const T out = x[k] < lo ? lo - x[k] : (x[k] > hi ? x[k] - hi : T(0));
+      d2 += out * out;
+    }
+    return d2;
+  }
   ICEDEM_HD void sphere(Index i) const {
     const PairIndex begin = walls.offset[i], end = walls.offset[i + 1];
     if (begin == end) return;
@@ -343,8 +354,15 @@ struct WallPass {
     for (PairIndex q = begin; q < end; ++q) {
       const unsigned tri_id = walls.triangle[q];
       const Triangle<T> tri = walls.triangles[tri_id];
-      const shapes::ClosestPoint<T> cp = shapes::closest_point_on_triangle(x, tri.a, tri.b, tri.c);
-      const T d2 = math::norm2(cp.point - x);
+      // The triangle lies in its bounding box: a sphere r or more from the box is r or more from
+      // the triangle (the test below would find d2 >= r2), found without the closest point.
+      // Most rows of a granular bed in a box are such (bench/NOTES.md). The margin, 1e-6 of r^2,
+      // covers the closest point's round-off in double at coordinates up to about 1e6 r, so that
+      // no row the closest point would find touching is dropped: the same outputs bit for bit.
+      const bool apart = box_distance2(x, tri) >= r2 * T(1.000001);
+      const shapes::ClosestPoint<T> cp =
+          apart ? shapes::ClosestPoint<T>{} : shapes::closest_point_on_triangle(x, tri.a, tri.b, tri.c);
+      const T d2 = apart ? r2 : math::norm2(cp.point - x);
       if (d2 >= r2 || shadowed(x, r2, q, cp.point, d2, cp.feature, begin, end)) {
         walls.history[q] = {};
         walls.wall_force[q] = {};
