@@ -10,6 +10,7 @@ option(ICEDEM_BUILD_BENCH "Build the benchmark programs" ${PROJECT_IS_TOP_LEVEL}
 option(ICEDEM_SANITIZE "Build the tests with AddressSanitizer and UBSan (tools/sanitize.sh)" OFF)
 option(ICEDEM_BUILD_FUZZERS "Build the libFuzzer targets (clang; tools/fuzz.sh)" OFF)
 option(ICEDEM_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
+option(ICEDEM_NATIVE "Build this project's programs for the build machine's CPU (-march=native; results unchanged)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(IcedemDependencies)
@@ -20,6 +21,11 @@ target_compile_features(icedem INTERFACE cxx_std_20)
 target_include_directories(icedem INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:include>)
 target_link_libraries(icedem INTERFACE Eigen3::Eigen Boost::headers Threads::Threads icedem_thrust)
+# Determinism (DESIGN.md sec. 5): no contraction of a * b + c into a fused multiply-add in host
+# code. GCC contracts by default wherever the target has FMA (x86-64 with -march=native, every
+# aarch64), and may do so differently in the Serial and the Omp instance of one functor; without
+# it, builds for any CPU of one architecture give the same bits (IEEE operations only).
+target_compile_options(icedem INTERFACE $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU,Clang,AppleClang>>:-ffp-contract=off>)
 
 # Backend add-ons: the core carries none.
 if(ICEDEM_HAVE_OPENMP)
@@ -39,6 +45,13 @@ if(ICEDEM_HAVE_CUDA)
   target_compile_definitions(icedem_cuda INTERFACE ICEDEM_HAVE_CUDA=1)
 endif()
 
+if(ICEDEM_NATIVE)
+  # This project's tests, examples and benchmarks only (not the exported targets). With
+  # -ffp-contract=off the bits are those of the portable build; the bonded block of
+  # bench/peer_bonded_block.cpp steps 17 % faster on the 2-core EPYC host (AVX-512), the granular
+  # settle no faster (bench/NOTES.md).
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-march=native>)
+endif()
 if(ICEDEM_SANITIZE)
   # Every target of this build (tools/sanitize.sh, clang): out-of-bounds, use-after-free and
   # undefined behaviour stop the test with a report; Thrust's own headers are exempt from UBSan
