@@ -225,6 +225,46 @@ TEST_CASE("viscous boundary: a reservoir's bond waits, and forms where the freed
   CHECK(sim.force(2).x == 0.0);  // still dormant: its bond to sphere 1 waits
 }
 
+TEST_CASE("viscous boundary: freed ice takes the motion of the live ice it freezes onto") {
+  // Sphere 0 is live rear ice, heaving at V and pitching at W about y; spheres 1 and 2 are
+  // dormant reservoir ice at rest (the reservoir moves in x and y only), bonded 0-1-2 at spacing
+  // a. Freed, sphere 1 keeps the reservoir's horizontal velocity and takes the vertical part of
+  // sphere 0's rigid motion carried to it, v0 + w0 x (x1 - x0), and w0 (MatchReleasedMotion): the
+  // junction has no jump in velocity, as FormAtRelease gives it none in position. One step later
+  // bond 0-1 carries what a pair in rigid motion carries, second order in dt, against the jolt
+  // ks_a |dv| dt of one step's shear at the jump dv the freed sphere met at the reservoir's
+  // velocity (parallel_bond.hpp: ks_a = E_b pi R^2 / (L0 ratio)). Sphere 2, still dormant, keeps
+  // the reservoir's motion; freed later, it takes sphere 1's heave and spin.
+  constexpr double heave = 0.1, pitch = 2.0;  // m/s, rad/s
+  Sim sim = waiting_reservoir();
+  sim.add_element({0, 0, 0}, r, 0, {0, 0, heave}, {0, pitch, 0});
+  sim.add_element({a, 0, 0}, r, 0);
+  sim.add_element({2 * a, 0, 0}, r, 0);
+  set_unbreakable_bonds(sim);
+  sim.add_bond(0, 1);
+  sim.add_bond(1, 2);
+  sim.make_dormant(1);
+  sim.make_dormant(2);
+  sim.initialize();
+  const double big = 1e9;
+  sim.release({-big, -big, -big}, {1.5 * a, big, big});  // sphere 1 only
+  const V3 carried = V3{0, 0, heave} + icedem::math::cross(V3{0, pitch, 0}, sim.position(1) - sim.position(0));
+  CHECK(sim.velocity(1) == carried);
+  CHECK(sim.spin(1) == V3{0, pitch, 0});
+  CHECK(sim.velocity(2) == V3{});
+  CHECK(sim.spin(2) == V3{});
+  const double dt = sim.dt();
+  sim.step();
+  const double ks_a = e_b * pi * r * r / (a * 2.5);
+  const double jolt = ks_a * icedem::math::norm(carried) * dt;
+  CHECK(icedem::math::norm(sim.force(0)) < 1e-3 * jolt);
+  for (int q = 0; q < 20; ++q) sim.step();
+  sim.release({-big, -big, -big}, {2.5 * a, big, big});  // sphere 2, bonded now to live sphere 1
+  const V3 carried2 = sim.velocity(1) + icedem::math::cross(sim.spin(1), sim.position(2) - sim.position(1));
+  CHECK(sim.velocity(2) == V3{0, 0, carried2.z});
+  CHECK(sim.spin(2) == sim.spin(1));
+}
+
 TEST_CASE("viscous boundary: the reservoir pushes a loose piece as ice on ice, and lets the intact rear be") {
   // Sphere 0 moves at -u toward dormant sphere 1 (a waiting bond between them, a gap of 0.2 r).
   // Loose (its only bond waits on the reservoir), it meets sphere 1 through the contact law: a

@@ -325,8 +325,50 @@ struct LoosePass {
   }
 };
 
+/// The motion a freed element takes with Settings::bonds_form_at_release. The reservoir stands
+/// for the far field's drift: it moves in x and y only (following the viscous band), and has no
+/// heave and no pitch, which are the domain's rear face's own. So a freed element keeps the
+/// reservoir's horizontal velocity and takes the vertical velocity and the spin of the live ice
+/// it freezes onto: the mean over its intact bonds to live elements of each partner's rigid
+/// motion carried to it, (v_p + w_p x (x_k - x_p)).z and w_p. FormAtRelease makes the junction's
+/// displacement continuous (the bond formed at the current geometry); this makes its velocity
+/// continuous too. Left at the reservoir's motion, a freed element met its new bond with the
+/// face's heave as a jump dv, a jolt of about sqrt(k m) dv: 24 N for 0.078 m/s at the feed
+/// line's corner, the bond's strength, broken 0.3 ms after release (issue 10). An element freed
+/// without a live partner keeps the reservoir's motion. Element-indexed: it writes only dormant
+/// elements in the box and reads only live ones. Run after FormAtRelease, before ReleaseInBox.
+template <class T>
+struct MatchReleasedMotion {
+  Rows rows;
+  const Index* bi;
+  const Index* bj;
+  const std::uint32_t* break_step;  // all ones while intact
+  const unsigned char* flags;
+  const math::Vec3<T>* x;
+  math::Vec3<T>* v;
+  math::Vec3<T>* w;
+  math::Vec3<T> lo, hi;
+  ICEDEM_HD void operator()(Index k) const {
+    if (!(flags[k] & dormant) || !in_box(x[k], lo, hi)) return;
+    math::Vec3<T> sum_v{}, sum_w{};
+    unsigned n = 0;
+    const auto add = [&](PairIndex b, Index p) {
+      if (break_step[b] != 0xffffffffu || (flags[p] & (dormant | retired))) return;
+      sum_v += v[p] + math::cross(w[p], x[k] - x[p]);
+      sum_w += w[p];
+      ++n;
+    };
+    for (PairIndex q = rows.offset[k]; q < rows.offset[k + 1]; ++q) add(q, bj[q]);
+    for (PairIndex q = rows.offset_j[k]; q < rows.offset_j[k + 1]; ++q) add(rows.by_j[q], bi[rows.by_j[q]]);
+    if (n == 0) return;
+    v[k].z = sum_v.z / T(n);
+    w[k] = sum_w / T(n);
+  }
+};
+
 /// Frees the dormant elements whose centres lie in [lo, hi]: they leave the reservoir at the
-/// velocity it drove them with.
+/// velocity it drove them with (with Settings::bonds_form_at_release, at that of the live ice
+/// they freeze onto: MatchReleasedMotion).
 template <class T>
 struct ReleaseInBox {
   const math::Vec3<T>* x;

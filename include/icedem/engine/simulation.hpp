@@ -100,11 +100,12 @@ class Simulation : public SimulationQueries<P> {
   /// Frees the dormant elements whose centres lie in the box [lo, hi] (m): they go on at the
   /// velocity the reservoir drove them with, under their forces from the next step on.
   /// With Settings::bonds_form_at_release, the bonds from the freed elements to live ice are
-  /// formed then, at the current geometry.
+  /// formed then, at the current geometry, and a freed element bonded to live ice takes that
+  /// ice's motion (detail::MatchReleasedMotion): no jump in position or velocity at the junction.
   void release(const V3& lo, const V3& hi) {
     require_initialized();
     if constexpr (BondLaw::enabled)
-      if (settings_.bonds_form_at_release)
+      if (settings_.bonds_form_at_release) {
         launch(bonds_.size(), detail::FormAtRelease<BondLaw, History, T>{.x = detail::raw(elements_.x),
                                                                          .radius = detail::raw(elements_.radius),
                                                                          .flags = detail::raw(elements_.flags),
@@ -115,6 +116,17 @@ class Simulation : public SimulationQueries<P> {
                                                                          .params = bond_params_,
                                                                          .lo = lo,
                                                                          .hi = hi});
+        launch(n_, detail::MatchReleasedMotion<T>{.rows = bonds_.gather().rows,
+                                                  .bi = detail::raw(bonds_.i),
+                                                  .bj = detail::raw(bonds_.j),
+                                                  .break_step = detail::raw(bonds_.break_step),
+                                                  .flags = detail::raw(elements_.flags),
+                                                  .x = detail::raw(elements_.x),
+                                                  .v = detail::raw(elements_.v),
+                                                  .w = detail::raw(elements_.w),
+                                                  .lo = lo,
+                                                  .hi = hi});
+      }
     launch(n_, detail::ReleaseInBox<T>{
                    .x = detail::raw(elements_.x), .flags = detail::raw(elements_.flags), .lo = lo, .hi = hi});
     moved_[0] = 1u;  // new lists at the next step: the freed elements get their wall rows
