@@ -190,6 +190,22 @@ void set_unbreakable_bonds(Sim& sim) {
                        .shear_strength = 1e15});
 }
 
+/// Spheres 0, 1, 2 at x = 0, a, 2a, bonded 0-1-2 (unbreakable, waiting): sphere 0 live at
+/// velocity v0 and spin w0, spheres 1 and 2 dormant reservoir ice moving at v_res.
+Sim chain_at_reservoir(const V3& v0, const V3& w0, const V3& v_res) {
+  Sim sim = waiting_reservoir();
+  sim.add_element({0, 0, 0}, r, 0, v0, w0);
+  sim.add_element({a, 0, 0}, r, 0, v_res);
+  sim.add_element({2 * a, 0, 0}, r, 0, v_res);
+  set_unbreakable_bonds(sim);
+  sim.add_bond(0, 1);
+  sim.add_bond(1, 2);
+  sim.make_dormant(1);
+  sim.make_dormant(2);
+  sim.initialize();
+  return sim;
+}
+
 }  // namespace
 
 TEST_CASE("viscous boundary: a reservoir's bond waits, and forms where the freed ice meets the domain") {
@@ -198,14 +214,7 @@ TEST_CASE("viscous boundary: a reservoir's bond waits, and forms where the freed
   // is bonded where it is, a - u t1 from sphere 0: one step later bond 0-1 carries the closing of
   // one step, u dt, not u t1 (had it kept its length at creation). Bond 1-2 waits on.
   constexpr double u = 0.5;  // m/s
-  Sim sim = waiting_reservoir();
-  for (int i = 0; i < 3; ++i) sim.add_element({i * a, 0, 0}, r, 0, {i == 0 ? 0.0 : -u, 0, 0});
-  set_unbreakable_bonds(sim);
-  sim.add_bond(0, 1);
-  sim.add_bond(1, 2);
-  sim.make_dormant(1);
-  sim.make_dormant(2);
-  sim.initialize();
+  Sim sim = chain_at_reservoir({}, {}, {-u, 0, 0});
   const double dt = sim.dt();
   for (int q = 0; q < 200; ++q) sim.step();
   CHECK(sim.position(0).x == 0.0);
@@ -236,16 +245,7 @@ TEST_CASE("viscous boundary: freed ice takes the motion of the live ice it freez
   // velocity (parallel_bond.hpp: ks_a = E_b pi R^2 / (L0 ratio)). Sphere 2, still dormant, keeps
   // the reservoir's motion; freed later, it takes sphere 1's heave and spin.
   constexpr double heave = 0.1, pitch = 2.0;  // m/s, rad/s
-  Sim sim = waiting_reservoir();
-  sim.add_element({0, 0, 0}, r, 0, {0, 0, heave}, {0, pitch, 0});
-  sim.add_element({a, 0, 0}, r, 0);
-  sim.add_element({2 * a, 0, 0}, r, 0);
-  set_unbreakable_bonds(sim);
-  sim.add_bond(0, 1);
-  sim.add_bond(1, 2);
-  sim.make_dormant(1);
-  sim.make_dormant(2);
-  sim.initialize();
+  Sim sim = chain_at_reservoir({0, 0, heave}, {0, pitch, 0}, {});
   const double big = 1e9;
   sim.release({-big, -big, -big}, {1.5 * a, big, big});  // sphere 1 only
   const V3 carried = V3{0, 0, heave} + icedem::math::cross(V3{0, pitch, 0}, sim.position(1) - sim.position(0));

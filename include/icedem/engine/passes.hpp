@@ -299,29 +299,41 @@ struct FormAtRelease {
   }
 };
 
-/// Whether each element is a loose piece (Settings::bonds_form_at_release): live, and without
-/// an intact bond to another live element (its bonds broken, or only waiting ones to the
-/// reservoir). Read from the last step's breaks before BondPass, so that no bond pass reads
-/// what another writes.
-struct LoosePass {
+/// An element's intact bonds to live elements (neither dormant nor retired), as LoosePass and
+/// MatchReleasedMotion read them: its rows by lower end, then by upper end, from the last
+/// step's breaks.
+struct LiveBonds {
   Rows rows;
   const Index* bi;
   const Index* bj;
   const std::uint32_t* break_step;  // all ones while intact
   const unsigned char* flags;
+  /// Calls f(bond, partner) for each, in row order, while f returns true.
+  template <class F>
+  ICEDEM_HD void each(Index k, F&& f) const {
+    const auto live = [&](PairIndex b, Index p) {
+      return break_step[b] == 0xffffffffu && !(flags[p] & (dormant | retired));
+    };
+    for (PairIndex q = rows.offset[k]; q < rows.offset[k + 1]; ++q)
+      if (live(q, bj[q]) && !f(q, bj[q])) return;
+    for (PairIndex q = rows.offset_j[k]; q < rows.offset_j[k + 1]; ++q) {
+      const PairIndex b = rows.by_j[q];
+      if (live(b, bi[b]) && !f(b, bi[b])) return;
+    }
+  }
+};
+
+/// Whether each element is a loose piece (Settings::bonds_form_at_release): live, and without
+/// an intact bond to another live element (its bonds broken, or only waiting ones to the
+/// reservoir). Read from the last step's breaks before BondPass, so that no bond pass reads
+/// what another writes.
+struct LoosePass {
+  LiveBonds bonds;
   unsigned char* loose;
   ICEDEM_HD void operator()(Index k) const {
-    unsigned char out = 0;
-    if (!(flags[k] & (dormant | retired))) {
-      out = 1;
-      for (PairIndex q = rows.offset[k]; out && q < rows.offset[k + 1]; ++q)
-        if (break_step[q] == 0xffffffffu && !(flags[bj[q]] & (dormant | retired))) out = 0;
-      for (PairIndex q = rows.offset_j[k]; out && q < rows.offset_j[k + 1]; ++q) {
-        const PairIndex b = rows.by_j[q];
-        if (break_step[b] == 0xffffffffu && !(flags[bi[b]] & (dormant | retired))) out = 0;
-      }
-    }
-    loose[k] = out;
+    bool out = !(bonds.flags[k] & (dormant | retired));
+    if (out) bonds.each(k, [&](PairIndex, Index) { return out = false; });
+    loose[k] = out ? 1 : 0;
   }
 };
 
@@ -339,27 +351,21 @@ struct LoosePass {
 /// elements in the box and reads only live ones. Run after FormAtRelease, before ReleaseInBox.
 template <class T>
 struct MatchReleasedMotion {
-  Rows rows;
-  const Index* bi;
-  const Index* bj;
-  const std::uint32_t* break_step;  // all ones while intact
-  const unsigned char* flags;
+  LiveBonds bonds;
   const math::Vec3<T>* x;
   math::Vec3<T>* v;
   math::Vec3<T>* w;
   math::Vec3<T> lo, hi;
   ICEDEM_HD void operator()(Index k) const {
-    if (!(flags[k] & dormant) || !in_box(x[k], lo, hi)) return;
+    if (!(bonds.flags[k] & dormant) || !in_box(x[k], lo, hi)) return;
     math::Vec3<T> sum_v{}, sum_w{};
     unsigned n = 0;
-    const auto add = [&](PairIndex b, Index p) {
-      if (break_step[b] != 0xffffffffu || (flags[p] & (dormant | retired))) return;
+    bonds.each(k, [&](PairIndex, Index p) {
       sum_v += v[p] + math::cross(w[p], x[k] - x[p]);
       sum_w += w[p];
       ++n;
-    };
-    for (PairIndex q = rows.offset[k]; q < rows.offset[k + 1]; ++q) add(q, bj[q]);
-    for (PairIndex q = rows.offset_j[k]; q < rows.offset_j[k + 1]; ++q) add(rows.by_j[q], bi[rows.by_j[q]]);
+      return true;
+    });
     if (n == 0) return;
     v[k].z = sum_v.z / T(n);
     w[k] = sum_w / T(n);

@@ -116,11 +116,7 @@ class Simulation : public SimulationQueries<P> {
                                                                          .params = bond_params_,
                                                                          .lo = lo,
                                                                          .hi = hi});
-        launch(n_, detail::MatchReleasedMotion<T>{.rows = bonds_.gather().rows,
-                                                  .bi = detail::raw(bonds_.i),
-                                                  .bj = detail::raw(bonds_.j),
-                                                  .break_step = detail::raw(bonds_.break_step),
-                                                  .flags = detail::raw(elements_.flags),
+        launch(n_, detail::MatchReleasedMotion<T>{.bonds = live_bonds(),
                                                   .x = detail::raw(elements_.x),
                                                   .v = detail::raw(elements_.v),
                                                   .w = detail::raw(elements_.w),
@@ -351,6 +347,13 @@ class Simulation : public SimulationQueries<P> {
       Base::geometry_, Base::h_table_, Base::table_, Base::bonds_, Base::walls_, Base::box_scratch_, Base::band_mass0_,
       Base::band_momentum, Base::require_initialized;
 
+  detail::LiveBonds live_bonds() {
+    return {.rows = bonds_.gather().rows,
+            .bi = detail::raw(bonds_.i),
+            .bj = detail::raw(bonds_.j),
+            .break_step = detail::raw(bonds_.break_step),
+            .flags = detail::raw(elements_.flags)};
+  }
   template <class F>
   void launch(std::size_t n, const F& f) {
     clock_.template pass<Backend, F>([&] { Backend::for_each(n, f); });
@@ -668,12 +671,7 @@ class Simulation : public SimulationQueries<P> {
                                                                 .status = detail::raw(contacts_.status)});
     if constexpr (BondLaw::enabled) {
       if (settings_.bonds_form_at_release)
-        launch(n_, detail::LoosePass{.rows = bonds_.gather().rows,
-                                     .bi = detail::raw(bonds_.i),
-                                     .bj = detail::raw(bonds_.j),
-                                     .break_step = detail::raw(bonds_.break_step),
-                                     .flags = detail::raw(elements_.flags),
-                                     .loose = detail::raw(bonds_.loose)});
+        launch(n_, detail::LoosePass{.bonds = live_bonds(), .loose = detail::raw(bonds_.loose)});
       launch(bonds_.size(), detail::BondPass<BondLaw, Shape, Law, T>{.e = ev,
                                                                      .bonds = bonds_.view(),
                                                                      .params = bond_params_,
