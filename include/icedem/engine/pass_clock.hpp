@@ -48,7 +48,6 @@ inline std::string pass_name(const std::type_info& type) {
 
 class PassClock {
  public:
-  bool on() const { return on_; }
   /// Switches timing on or off and forgets what was timed.
   void enable(bool on) {
     on_ = on;

@@ -2,6 +2,7 @@
 // Element-wall contacts: the candidate scan at a rebuild and the contact pass of each step.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
@@ -319,18 +320,17 @@ struct WallPass {
         if ((slot(q, k).key & lost) != 0u) slot(q, k) = Slot{};
   }
 
-  /// A sphere: its centre against the rows.
   /// Squared distance from x to the bounding box of triangle t, m^2 (0 inside it).
   ICEDEM_HD static T box_distance2(const math::Vec3<T>& x, const Triangle<T>& t) {
     T d2 = T(0);
     for (int k = 0; k < 3; ++k) {
-      const T lo = t.a[k] < t.b[k] ? (t.a[k] < t.c[k] ? t.a[k] : t.c[k]) : (t.b[k] < t.c[k] ? t.b[k] : t.c[k]);
-      const T hi = t.a[k] > t.b[k] ? (t.a[k] > t.c[k] ? t.a[k] : t.c[k]) : (t.b[k] > t.c[k] ? t.b[k] : t.c[k]);
+      const T lo = std::min(std::min(t.a[k], t.b[k]), t.c[k]), hi = std::max(std::max(t.a[k], t.b[k]), t.c[k]);
       const T out = x[k] < lo ? lo - x[k] : (x[k] > hi ? x[k] - hi : T(0));
       d2 += out * out;
     }
     return d2;
   }
+  /// A sphere: its centre against the rows.
   ICEDEM_HD void sphere(Index i) const {
     const PairIndex begin = walls.offset[i], end = walls.offset[i + 1];
     if (begin == end) return;
@@ -359,10 +359,12 @@ struct WallPass {
       // Most rows of a granular bed in a box are such (bench/NOTES.md). The margin, 1e-6 of r^2,
       // covers the closest point's round-off in double at coordinates up to about 1e6 r, so that
       // no row the closest point would find touching is dropped: the same outputs bit for bit.
-      const bool apart = box_distance2(x, tri) >= r2 * T(1.000001);
-      const shapes::ClosestPoint<T> cp =
-          apart ? shapes::ClosestPoint<T>{} : shapes::closest_point_on_triangle(x, tri.a, tri.b, tri.c);
-      const T d2 = apart ? r2 : math::norm2(cp.point - x);
+      shapes::ClosestPoint<T> cp{};
+      T d2 = r2;
+      if (box_distance2(x, tri) < r2 * T(1.000001)) {
+        cp = shapes::closest_point_on_triangle(x, tri.a, tri.b, tri.c);
+        d2 = math::norm2(cp.point - x);
+      }
       if (d2 >= r2 || shadowed(x, r2, q, cp.point, d2, cp.feature, begin, end)) {
         walls.history[q] = {};
         walls.wall_force[q] = {};
