@@ -22,6 +22,7 @@
 #include "icedem/core/types.hpp"
 #include "icedem/engine/state.hpp"
 #include "icedem/math/vec3.hpp"
+#include "icedem/neighbor/pair_list.hpp"
 
 namespace icedem::bench {
 
@@ -117,8 +118,10 @@ ProbeResult run_floor_probe(const std::vector<math::Vec3<T>>& x0, const std::vec
                             const std::vector<State>& states, int steps) {
   using detail::raw;
   const std::size_t n = x0.size(), nb = ends.size();
+  // The rows as the engine builds its bonds' (Simulation::upload_bonds): by lower end from the
+  // counts, by upper end through neighbor::PairRows::index_by_j.
   std::vector<Index> hi(nb), hj(nb);
-  std::vector<PairIndex> off(n + 1, 0), off_j(n + 1, 0), by_j(nb);
+  std::vector<PairIndex> off(n + 1, 0);
   for (std::size_t b = 0; b < nb; ++b) {
     if (b > 0 && ends[b].first < ends[b - 1].first)
       throw std::invalid_argument("run_floor_probe: bonds not sorted by their lower end (bond " + std::to_string(b) +
@@ -126,30 +129,26 @@ ProbeResult run_floor_probe(const std::vector<math::Vec3<T>>& x0, const std::vec
     hi[b] = ends[b].first;
     hj[b] = ends[b].second;
     ++off[hi[b] + 1];
-    ++off_j[hj[b] + 1];
   }
   std::partial_sum(off.begin(), off.end(), off.begin());
-  std::partial_sum(off_j.begin(), off_j.end(), off_j.begin());
-  {
-    std::vector<PairIndex> fill(off_j.begin(), off_j.end() - 1);
-    for (std::size_t b = 0; b < nb; ++b) by_j[fill[hj[b]]++] = static_cast<PairIndex>(b);
-  }
-  using VI = typename Backend::template vector<Index>;
-  using VP = typename Backend::template vector<PairIndex>;
+  neighbor::PairRows<Backend> rows;
+  rows.i.assign(hi.begin(), hi.end());
+  rows.j.assign(hj.begin(), hj.end());
+  rows.offset.assign(off.begin(), off.end());
+  rows.index_by_j(static_cast<Index>(n));
   using V3 = typename Backend::template vector<math::Vec3<T>>;
   using VT = typename Backend::template vector<T>;
   using VS = typename Backend::template vector<State>;
-  VI di(hi.begin(), hi.end()), dj(hj.begin(), hj.end());
-  VP doff(off.begin(), off.end()), doff_j(off_j.begin(), off_j.end()), dby_j(by_j.begin(), by_j.end());
   V3 dx(x0.begin(), x0.end()), dv(n), dw(n), df(nb), dt_(nb);
   VT dinv_m(n, T(1) / T(3e-2)), dinv_i(n, T(1) / T(5e-6));
   VS ds(states.begin(), states.end());
   // Sea-ice bond of the slab (E 1 GPa on a 0.02 m sphere): k ~ E pi r^2 / (2 r), N/m.
   const T kn = T(6.3e7), ks = kn / T(2.5), kr = kn * T(4e-4), dt = T(1e-7);
-  const ProbeBondPass<State, T> bond{raw(di), raw(dj),  raw(dx), raw(dv), raw(dw), raw(ds),
-                                     raw(df), raw(dt_), kn,      ks,      kr,      dt};
-  const ProbeElementPass<T> element{raw(doff), raw(dby_j), raw(doff_j), raw(di),     raw(df),     raw(dt_),
-                                    raw(dx),   raw(dv),    raw(dw),     raw(dinv_m), raw(dinv_i), dt};
+  const ProbeBondPass<State, T> bond{raw(rows.i), raw(rows.j), raw(dx), raw(dv), raw(dw), raw(ds),
+                                     raw(df),     raw(dt_),    kn,      ks,      kr,      dt};
+  const ProbeElementPass<T> element{
+      raw(rows.offset), raw(rows.by_j), raw(rows.offset_j), raw(rows.i), raw(df), raw(dt_), raw(dx),
+      raw(dv),          raw(dw),        raw(dinv_m),        raw(dinv_i), dt};
   const auto step = [&] {
     Backend::for_each(nb, bond);
     Backend::for_each(n, element);
