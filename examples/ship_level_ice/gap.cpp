@@ -24,11 +24,11 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
-#include <numeric>
 #include <utility>
 #include <vector>
 
 #include "../bonded_ice_config.hpp"
+#include "icedem/analysis/break_log.hpp"
 #include "icedem/io/params.hpp"
 #include "icedem/scenarios/ship_level_ice.hpp"
 
@@ -37,17 +37,6 @@ using Scenario = scenarios::ShipLevelIce;
 using V3 = math::Vec3<double>;
 
 namespace {
-
-/// Components of the intact-bond graph (union by root, path halving).
-struct Components {
-  std::vector<Index> parent;
-  explicit Components(Index n) : parent(n) { std::iota(parent.begin(), parent.end(), Index(0)); }
-  Index root(Index a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  }
-  void join(Index a, Index b) { parent[root(a)] = root(b); }
-};
 
 /// Clearance of sphere (q, r) from the triangles (m) and the unit normal of the nearest one.
 std::pair<double, V3> clearance(const V3& q, double r, const std::vector<Triangle<double>>& tris) {
@@ -98,15 +87,15 @@ int main(int argc, char** argv) try {
     const auto s = sim.state();
     const auto tris = sim.wall_triangles(0);
     const auto states = sim.bond_states();
-    Components comp(n);
+    detail::DisjointSets comp(n);  // the intact-bond graph's components
     for (std::size_t b = 0; b < ends.size(); ++b)
       if (states[b].mode == bonds::BreakMode::intact) comp.join(ends[b].first, ends[b].second);
     // A component with a held sphere is the intact field (with rigid bands: both sides).
     std::vector<char> field(n, 0);
     for (Index i = 0; i < n; ++i)
-      if (held[i]) field[comp.root(i)] = 1;
+      if (held[i]) field[comp.find(i)] = 1;
     const bool free_sides = p.edge_hold == 0;
-    auto in_field = [&](Index i) { return free_sides || field[comp.root(i)]; };
+    auto in_field = [&](Index i) { return free_sides || field[comp.find(i)]; };
     double gap = std::numeric_limits<double>::infinity(), nx = 0, fragment_gap = gap;
     Index gap_id = 0;
     int overlaps = 0;
@@ -135,7 +124,7 @@ int main(int argc, char** argv) try {
         field_dx += mass[i] * (s.x[i].x - start.x[i].x);
         field_vx += mass[i] * s.v[i].x;
       } else {
-        const Index r = comp.root(i);
+        const std::size_t r = comp.find(i);
         if (!counted[r]) fragments += (counted[r] = 1);
         ++frag_spheres;
         frag_m += mass[i];
