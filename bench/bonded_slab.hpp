@@ -25,8 +25,7 @@ struct SlabResult {
   double device_bytes_per_element;
   double modelled_bytes_per_step;  // least traffic of one step from the layout, B
   ProbeResult probe;               // the floor probe on the same bonds (floor_probe.hpp)
-  std::vector<PassTime> passes;    // a second, shorter run timed pass by pass
-  int split_steps;
+  PassSplit split;                 // a second, shorter run timed pass by pass
 };
 
 /// Least bytes one step must move: each array a pass touches read (and written) once; the
@@ -82,9 +81,7 @@ SlabResult run_slab(std::size_t n_target, int steps) {
   Backend::synchronize();
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const ProbeResult probe = run_floor_probe<Backend>(sim.state().x, sim.bond_ends(), sim.bond_states(), steps);
-  const int split_steps = std::max(1, std::min(steps, 20));
-  sim.time_passes(true);
-  sim.run(split_steps);
+  const PassSplit split = time_split(sim, steps, 20);
   return {Backend::name,
           sim.size(),
           sim.bond_count(),
@@ -95,8 +92,7 @@ SlabResult run_slab(std::size_t n_target, int steps) {
           double(sim.device_bytes()) / sim.size(),
           modelled_bytes(sim),
           probe,
-          sim.pass_times(),
-          split_steps};
+          split};
 }
 
 inline void print_header() {
@@ -112,7 +108,7 @@ inline void print_row(const SlabResult& r) {
               r.device_bytes_per_element, r.modelled_bytes_per_step / r.elements, gbs, r.probe.particle_steps_per_s,
               r.probe.modelled_bytes_per_step / r.elements, probe_gbs,
               r.particle_steps_per_s / r.probe.particle_steps_per_s);
-  print_pass_split(r.passes, r.split_steps);
+  print_pass_split(r.split);
 }
 
 }  // namespace icedem::bench

@@ -59,17 +59,16 @@ struct FloeResult {
   double dt;       // time step, s
   double seconds;  // wall time of the timed steps, s
   double floe_steps_per_s;
-  double pairs_per_floe;         // candidate pairs over floes, mean of the timed steps' first and last
-  double touching_per_floe;      // candidate pairs with a force over floes, after the last step
-  std::uint64_t rebuilds;        // neighbour rebuilds during the timed steps
-  double ns_per_pair;            // wall time / (steps x candidate pairs), ns
-  double state_bytes_per_floe;   // Simulation::device_bytes() per floe, B (host memory on host backends)
-  double table_bytes_per_floe;   // the shape table's (the cores, Simulation::table_bytes()) per floe, B
-  double kinetic_energy;         // J after the last step: Omp must give Serial's bit for bit
-  double max_depth;              // deepest contact point over r after the last step (Health), -
-  bool ok;                       // finite, no intersecting cores, and floes touching
-  std::vector<PassTime> passes;  // a further, shorter run timed pass by pass (after the figures above)
-  int split_steps;
+  double pairs_per_floe;        // candidate pairs over floes, mean of the timed steps' first and last
+  double touching_per_floe;     // candidate pairs with a force over floes, after the last step
+  std::uint64_t rebuilds;       // neighbour rebuilds during the timed steps
+  double ns_per_pair;           // wall time / (steps x candidate pairs), ns
+  double state_bytes_per_floe;  // Simulation::device_bytes() per floe, B (host memory on host backends)
+  double table_bytes_per_floe;  // the shape table's (the cores, Simulation::table_bytes()) per floe, B
+  double kinetic_energy;        // J after the last step: Omp must give Serial's bit for bit
+  double max_depth;             // deepest contact point over r after the last step (Health), -
+  bool ok;                      // finite, no intersecting cores, and floes touching
+  PassSplit split;              // a further, shorter run timed pass by pass (after the figures above)
 };
 
 /// A square field of about n floes floating at their draft in still water (buoyancy, drag),
@@ -116,9 +115,7 @@ FloeResult run_floe_field(std::size_t n_target, int steps) {
   for (const auto& f : sim.contact_forces()) touching += f.x != 0 || f.y != 0 || f.z != 0;
   const auto h = sim.health();
   const auto kinetic = sim.energies();
-  const int split_steps = std::max(1, std::min(steps, 20));
-  sim.time_passes(true);
-  sim.run(std::uint64_t(split_steps));
+  const PassSplit split = time_split(sim, steps, 20);
   return {Backend::name,
           sim.size(),
           steps,
@@ -134,8 +131,7 @@ FloeResult run_floe_field(std::size_t n_target, int steps) {
           kinetic.kinetic_translation + kinetic.kinetic_rotation,
           h.max_overlap,
           h.nonfinite == 0 && h.intersecting == 0 && touching > 0,
-          sim.pass_times(),
-          split_steps};
+          split};
 }
 
 inline void print_header() {
@@ -148,7 +144,7 @@ inline void print_row(const FloeResult& r) {
               r.backend.c_str(), r.floes, r.steps, r.dt * 1e6, r.seconds, r.floe_steps_per_s, r.pairs_per_floe,
               r.touching_per_floe, static_cast<unsigned long long>(r.rebuilds), r.ns_per_pair, r.state_bytes_per_floe,
               r.table_bytes_per_floe, r.kinetic_energy, r.max_depth, r.ok ? "ok" : "BAD");
-  print_pass_split(r.passes, r.split_steps);
+  print_pass_split(r.split);
 }
 
 }  // namespace icedem::bench

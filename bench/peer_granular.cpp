@@ -191,8 +191,7 @@ struct SettleResult {
   double ke_translation = 0, ke_rotation = 0, z_max = 0;
   std::uint64_t rebuilds = 0;
   std::size_t pairs = 0;
-  std::vector<PassTime> passes;  // a further, shorter run timed pass by pass (after the figures above)
-  int split_steps = 0;
+  PassSplit split;  // a further, shorter run timed pass by pass (after the figures above)
 };
 
 template <class Backend>
@@ -250,10 +249,7 @@ SettleResult run_settle(std::size_t n_target, int steps, double skin) {
   res.ke_rotation = e.kinetic_rotation;
   res.rebuilds = sim.rebuild_count();
   res.pairs = sim.pair_count();
-  res.split_steps = std::max(1, std::min(steps, 200));
-  sim.time_passes(true);
-  sim.run(std::uint64_t(res.split_steps));
-  res.passes = sim.pass_times();
+  res.split = time_split(sim, steps, 200);
   return res;
 }
 
@@ -266,7 +262,7 @@ inline void print_result(const SettleResult& r) {
       2 * r.contacts, double(r.contacts) / double(r.n), r.wall_contacts, r.ke_translation);
   std::printf("DETAIL step_cpu_s=%.4f ke_rotation_J=%.6g skin_m=%.4g rebuilds=%llu candidate_pairs=%zu z_max_m=%.5f\n",
               r.step_cpu_s, r.ke_rotation, r.skin, static_cast<unsigned long long>(r.rebuilds), r.pairs, r.z_max);
-  print_pass_split(r.passes, r.split_steps);
+  print_pass_split(r.split);
   std::fflush(stdout);
 }
 
